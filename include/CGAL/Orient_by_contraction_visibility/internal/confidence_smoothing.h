@@ -1,0 +1,69 @@
+// Steps 6 and 7 (solve): confidence-weighted Laplacian smoothing of normals
+// (paper, eq. 4 and 5) and the Flip operator.
+//     [L; W] N = [0; W N_target]   <=>   (L^T L + W^2) N = W^2 N_target.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_CONFIDENCE_SMOOTHING_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_CONFIDENCE_SMOOTHING_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/screened_laplacian_solver.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// Flip(A, B) = { sign(a_i . b_i) a_i }, with sign(0) = +1 so that a zero dot
+/// product keeps a_i rather than producing a zero normal.
+inline std::vector<Vector> flip(const std::vector<Vector>& a, const std::vector<Vector>& b)
+{
+  std::vector<Vector> flipped(a);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] * b[i] < 0.)
+      flipped[i] = -a[i];
+  return flipped;
+}
+
+/// Weights W(c_i) = c_i^2 of eq. 4. Every point of a component of the
+/// neighbour graph whose votes are all zero gets weight 1 instead, which pins
+/// that component to its input orientation (N_vv = N_in there) and keeps the
+/// system non-singular; the majority step then makes it consistent.
+inline std::vector<double> visibility_weights(const std::vector<int>& votes, const std::vector<std::size_t>& component,
+                                              std::size_t number_of_components)
+{
+  std::vector<char> has_vote(number_of_components, 0);
+  for (std::size_t i = 0; i < votes.size(); ++i)
+    if (votes[i] != 0)
+      has_vote[component[i]] = 1;
+  std::vector<double> weights(votes.size());
+  for (std::size_t i = 0; i < votes.size(); ++i)
+    weights[i] = has_vote[component[i]] ? double(votes[i]) * double(votes[i]) : 1.;
+  return weights;
+}
+
+/// N solving (L^T L + W^2) N = W^2 N_target; false if the solve failed.
+template <typename Solver>
+bool smooth_normals(Solver& solver, const std::vector<Vector>& target, const std::vector<double>& weights,
+                    std::vector<Vector>& smoothed)
+{
+  std::vector<double> squared(weights.size());
+  std::transform(weights.begin(), weights.end(), squared.begin(), [](double w) { return w * w; });
+  Eigen::MatrixX3d b(Eigen::Index(target.size()), 3);
+  for (std::size_t i = 0; i < target.size(); ++i)
+    b.row(Eigen::Index(i)) << target[i].x(), target[i].y(), target[i].z();
+  Eigen::MatrixX3d x;
+  if (!solver.solve(squared, b, x))
+    return false;
+  smoothed.resize(target.size());
+  for (std::size_t i = 0; i < target.size(); ++i)
+    smoothed[i] = Vector(x(Eigen::Index(i), 0), x(Eigen::Index(i), 1), x(Eigen::Index(i), 2));
+  return true;
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif

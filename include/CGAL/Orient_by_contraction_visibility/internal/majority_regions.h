@@ -1,0 +1,59 @@
+// Step 7 (weights): majority-determined confidences C^maj (paper, Section 3.4).
+// The points are clustered by orientation into regions: connected pieces of
+// the neighbour graph keeping only the edges whose two current normals agree
+// (n_i . n_j > 0). In each connected component of the graph, the largest
+// region is the majority and gets the maximum visibility confidence; every
+// other point gets 0. Each component thus has its own majority and its own
+// constraint, so eq. 5 is never singular.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_MAJORITY_REGIONS_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_MAJORITY_REGIONS_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// Region label of each point under the orientation `normals`.
+inline std::vector<std::size_t> orientation_regions(const Neighbor_graph& graph, const std::vector<Vector>& normals,
+                                                    std::size_t& number_of_regions)
+{
+  return label_components(graph, [&](std::size_t i, std::size_t j) { return normals[i] * normals[j] > 0.; },
+                          number_of_regions);
+}
+
+/// C^maj: `majority_confidence` on the largest region of each component (the
+/// first one found on a tie), 0 elsewhere.
+inline std::vector<double> majority_confidences(const Neighbor_graph& graph, const std::vector<Vector>& normals,
+                                                const std::vector<std::size_t>& component,
+                                                std::size_t number_of_components, double majority_confidence)
+{
+  std::size_t number_of_regions = 0;
+  const std::vector<std::size_t> region = orientation_regions(graph, normals, number_of_regions);
+  std::vector<std::size_t> region_size(number_of_regions, 0);
+  for (std::size_t r : region)
+    ++region_size[r];
+  // Regions never straddle components, so each region belongs to the component of any of its points.
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> largest_region(number_of_components, none);
+  for (std::size_t i = 0; i < region.size(); ++i)
+  {
+    std::size_t& best = largest_region[component[i]];
+    if (best == none || region_size[region[i]] > region_size[best])
+      best = region[i];
+  }
+  std::vector<double> confidences(region.size(), 0.);
+  for (std::size_t i = 0; i < region.size(); ++i)
+    if (region[i] == largest_region[component[i]])
+      confidences[i] = majority_confidence;
+  return confidences;
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,100 @@
+// Step 5 of the method: visibility voting and the first orientation N_vv
+// (paper, Sections 3.2 and 3.3). The input points P and the contracted points
+// S are seen together from each viewpoint: c_i += 1 when p_i is visible,
+// c_i -= 1 when s_i is. Then n_i is flipped where c_i (n_i . v_i) < 0, with
+// v_i = x_i - x'_i the contraction vector.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_VISIBILITY_VOTING_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_VISIBILITY_VOTING_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/hidden_point_removal.h>
+
+#include <CGAL/for_each.h>
+
+#include <boost/iterator/counting_iterator.hpp>
+
+#include <algorithm>
+#include <functional>
+#include <thread>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// The 14 default viewpoints (paper, Section 3.2): the six face centres and
+/// the eight corners of the cube [-1,1]^3 around the normalized shape.
+inline std::vector<Point> viewcube_viewpoints()
+{
+  std::vector<Point> viewpoints;
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-1., 1.})
+    {
+      double c[3] = {0., 0., 0.};
+      c[axis] = side;
+      viewpoints.emplace_back(c[0], c[1], c[2]);
+    }
+  for (double x : {-1., 1.})
+    for (double y : {-1., 1.})
+      for (double z : {-1., 1.})
+        viewpoints.emplace_back(x, y, z);
+  return viewpoints;
+}
+
+/// The votes c_i. Viewpoints are processed in rounds of as many views as can
+/// run at once; `views_done(count)` is called on the calling thread after each
+/// round and stops the voting (returning false) when it returns false.
+/// A pair with p_i = s_i (a point the contraction did not move) gets no vote:
+/// its two images are one point, and which of them the hull reports says
+/// nothing about inside and outside.
+template <typename ConcurrencyTag>
+bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>& contracted,
+                      const std::vector<Point>& viewpoints, double radius_exponent,
+                      const std::function<bool(std::size_t)>& views_done, std::vector<int>& votes)
+{
+  const std::size_t n = points.size();
+  votes.assign(n, 0);
+  std::vector<Point> both(points);
+  both.insert(both.end(), contracted.begin(), contracted.end());
+
+  const bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+  const std::size_t round_size =
+    parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : 1;
+  std::vector<std::vector<char> > visible(round_size);
+  for (std::size_t first = 0; first < viewpoints.size(); first += round_size)
+  {
+    const std::size_t count = (std::min)(round_size, viewpoints.size() - first);
+    CGAL::for_each<ConcurrencyTag>(
+      CGAL::make_range(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(count)),
+      [&](std::size_t v) {
+        mark_visible_points(both, viewpoints[first + v], radius_exponent, visible[v]);
+        return true;
+      });
+    for (std::size_t v = 0; v < count; ++v)
+      for (std::size_t i = 0; i < n; ++i)
+        votes[i] += int(visible[v][i]) - int(visible[v][n + i]);
+    if (!views_done(first + count))
+      return false;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (points[i] == contracted[i])
+      votes[i] = 0;
+  return true;
+}
+
+/// N_vv: n_i flipped where c_i (n_i . v_i) < 0.
+inline std::vector<Vector> orient_by_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
+                                           const std::vector<Point>& contracted, const std::vector<int>& votes)
+{
+  std::vector<Vector> oriented(normals);
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (double(votes[i]) * (normals[i] * (points[i] - contracted[i])) < 0.)
+      oriented[i] = -normals[i];
+  return oriented;
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif

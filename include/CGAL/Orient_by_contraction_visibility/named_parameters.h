@@ -1,0 +1,92 @@
+// Named parameters of CGAL::orient_by_contraction_visibility() that CGAL 5.5
+// does not have.
+//
+// CGAL's Named_function_parameters gets its member functions from the fixed
+// list in <CGAL/STL_Extension/internal/parameters_interface.h>, so a package
+// outside CGAL cannot add members to it. This header derives a parameter pack
+// that has every CGAL member (generated from that same list, so nothing is
+// copied by hand) plus this package's own. A chain that starts with one of
+// this package's parameters, or with
+// `CGAL::parameters::orientation_parameters()`, accepts CGAL's and this
+// package's parameters in any order:
+//
+//   CGAL::parameters::number_of_neighbors(10).point_map(pm).normal_map(nm)
+//                                            .viewpoints(scanner_positions)
+//
+// CGAL's own functions read the pack unchanged: it is a
+// Named_function_parameters.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_NAMED_PARAMETERS_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_NAMED_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace CGAL {
+namespace internal_np {
+
+// Tags of the parameters this package adds.
+enum number_of_neighbors_t { number_of_neighbors };
+enum attraction_weight_t { attraction_weight };
+enum contraction_weight_t { contraction_weight };
+enum viewpoints_t { viewpoints };
+enum hpr_radius_exponent_t { hpr_radius_exponent };
+enum confidence_map_t { confidence_map };
+
+} // namespace internal_np
+
+/// Named parameter pack with CGAL's parameters and this package's. See the
+/// comment at the top of this file.
+template <typename T, typename Tag, typename Base = internal_np::No_property>
+struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
+{
+  typedef Named_function_parameters<T, Tag, Base> cgal_parameters;
+  typedef Orientation_named_parameters<T, Tag, Base> self;
+
+  Orientation_named_parameters() = default;
+  Orientation_named_parameters(const T& v) : cgal_parameters(v) {}
+  Orientation_named_parameters(const T& v, const Base& b) : cgal_parameters(v, b) {}
+
+#define CGAL_add_named_parameter(X, Y, Z)                                      \
+  template <typename K>                                                        \
+  Orientation_named_parameters<K, internal_np::X, self> Z(const K& k) const    \
+  {                                                                            \
+    return Orientation_named_parameters<K, internal_np::X, self>(k, *this);    \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+  CGAL_add_named_parameter(number_of_neighbors_t, number_of_neighbors, number_of_neighbors)
+  CGAL_add_named_parameter(attraction_weight_t, attraction_weight, attraction_weight)
+  CGAL_add_named_parameter(contraction_weight_t, contraction_weight, contraction_weight)
+  CGAL_add_named_parameter(viewpoints_t, viewpoints, viewpoints)
+  CGAL_add_named_parameter(hpr_radius_exponent_t, hpr_radius_exponent, hpr_radius_exponent)
+  CGAL_add_named_parameter(confidence_map_t, confidence_map, confidence_map)
+#undef CGAL_add_named_parameter
+};
+
+namespace parameters {
+
+/// Starts a parameter chain that accepts this package's parameters after
+/// CGAL's: `orientation_parameters().point_map(pm).viewpoints(v)`.
+inline Orientation_named_parameters<bool, internal_np::all_default_t>
+orientation_parameters()
+{
+  return Orientation_named_parameters<bool, internal_np::all_default_t>();
+}
+
+#define CGAL_add_orientation_parameter(X, Z)                                   \
+  template <typename K>                                                        \
+  Orientation_named_parameters<K, internal_np::X> Z(const K& k)                \
+  {                                                                            \
+    return Orientation_named_parameters<K, internal_np::X>(k);                 \
+  }
+CGAL_add_orientation_parameter(number_of_neighbors_t, number_of_neighbors)
+CGAL_add_orientation_parameter(attraction_weight_t, attraction_weight)
+CGAL_add_orientation_parameter(contraction_weight_t, contraction_weight)
+CGAL_add_orientation_parameter(viewpoints_t, viewpoints)
+CGAL_add_orientation_parameter(hpr_radius_exponent_t, hpr_radius_exponent)
+CGAL_add_orientation_parameter(confidence_map_t, confidence_map)
+#undef CGAL_add_orientation_parameter
+
+} // namespace parameters
+} // namespace CGAL
+
+#endif // CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_NAMED_PARAMETERS_H

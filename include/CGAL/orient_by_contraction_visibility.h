@@ -1,0 +1,429 @@
+// Orienting raw point sets by global contraction and visibility voting.
+//
+// A drop-in alternative to CGAL::mst_orient_normals(): the same range, the
+// same property maps, the normal map written in place, the same return
+// contract. The method is the paper's (Section 3), step by step; each step
+// lives in its own header under Orient_by_contraction_visibility/internal/.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_H
+
+#include <CGAL/Orient_by_contraction_visibility/named_parameters.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/screened_laplacian_solver.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/contraction.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/hidden_point_removal.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+#include <CGAL/tags.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+
+/// Default parameters of the method, from the paper unless a comment says
+/// which measurement chose them.
+struct Defaults
+{
+  static constexpr std::size_t number_of_neighbors = 10; // Section 3.1; eq. 3 keeps k/2
+  static constexpr double attraction_weight = 2.;        // W_H, Section 3.1
+  static constexpr double contraction_factor = 1. / 5.;  // W_L = 1 / (5 E), Section 3.1
+  static constexpr double hpr_radius_exponent = 1.;      // gamma of HPR, see README's accuracy table
+};
+
+namespace internal {
+
+/// Unit vector of (x, y, z), or false for a zero or non-finite vector.
+/// Scaled by the largest coordinate first so that tiny vectors do not vanish.
+inline bool unit_vector(double x, double y, double z, Vector& unit)
+{
+  const double largest = (std::max)({std::abs(x), std::abs(y), std::abs(z)});
+  if (!(largest > 0.) || !std::isfinite(largest))
+    return false;
+  const Vector scaled(x / largest, y / largest, z / largest);
+  unit = scaled / std::sqrt(scaled.squared_length());
+  return true;
+}
+
+template <typename PointLike>
+std::array<double, 3> coordinates(const PointLike& p)
+{
+  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+}
+
+/// A point can be oriented when its coordinates are finite and its normal is
+/// finite and non-zero; `unit` receives the normal scaled to unit length.
+template <typename PointLike, typename VectorLike>
+bool orientable_normal(const PointLike& p, const VectorLike& n, Vector& unit)
+{
+  const std::array<double, 3> c = coordinates(p);
+  return std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) &&
+         unit_vector(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()), unit);
+}
+
+template <typename PointLike, typename VectorLike>
+bool is_orientable(const PointLike& p, const VectorLike& n)
+{
+  Vector unit;
+  return orientable_normal(p, n, unit);
+}
+
+template <typename ConfidenceMap, typename Key>
+void put_confidence(const ConfidenceMap& confidence_map, const Key& key, int vote)
+{
+  put(confidence_map, key, vote);
+}
+template <typename Key>
+void put_confidence(internal_np::Param_not_found, const Key&, int) {}
+
+/// Progress of the stages, as shares of a typical run's time.
+struct Progress
+{
+  std::function<bool(double)> callback;
+  bool report(double done) const { return !callback || callback(done); }
+};
+constexpr double neighborhoods_done = 0.08;
+constexpr double contraction_done = 0.15;
+constexpr double voting_done = 0.90;
+constexpr double first_smoothing_done = 0.95;
+
+/// The method on orientable points in the normalized frame: N_out, and the votes.
+template <typename ConcurrencyTag, typename SolverTraits>
+bool orient_normalized(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
+                       std::size_t number_of_neighbors, double attraction_weight, double contraction_factor,
+                       const double* contraction_weight, const std::vector<Point>& viewpoints,
+                       double hpr_radius_exponent, const SolverTraits& solver_traits, const Progress& progress,
+                       std::vector<Vector>& oriented, std::vector<int>& votes)
+{
+  // Neighbourhoods with the tangential-favoured filter (eq. 3) and their Laplacian.
+  const Neighborhoods neighborhoods =
+    tangential_neighborhoods<ConcurrencyTag>(points, input_normals, number_of_neighbors);
+  std::size_t number_of_components = 0;
+  const std::vector<std::size_t> component = label_components(
+    neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
+  Screened_laplacian_solver<SolverTraits> solver(combinatorial_laplacian(neighborhoods.graph), solver_traits);
+  if (!progress.report(neighborhoods_done))
+    return false;
+
+  // One contraction (eq. 1-2). Without any extent (all points coincide) nothing moves.
+  std::vector<Point> contracted(points);
+  const double w_l = contraction_weight ? *contraction_weight : contraction_factor / neighborhoods.mean_extent;
+  if (neighborhoods.mean_extent > 0. && std::isfinite(w_l) && w_l > 0.)
+    if (!contract_points(solver, points, w_l, attraction_weight, contracted))
+      contracted = points;
+  if (!progress.report(contraction_done))
+    return false;
+
+  // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
+  const auto views_done = [&](std::size_t done) {
+    return progress.report(contraction_done +
+                           (voting_done - contraction_done) * double(done) / double(viewpoints.size()));
+  };
+  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, views_done, votes))
+    return false;
+  const std::vector<Vector> voted = orient_by_votes(input_normals, points, contracted, votes);
+
+  // Visibility-confidence-weighted smoothing (eq. 4).
+  std::vector<Vector> smoothed;
+  if (!smooth_normals(solver, voted, visibility_weights(votes, component, number_of_components), smoothed))
+    smoothed = voted;
+  if (!progress.report(first_smoothing_done))
+    return false;
+
+  // Majority-determined smoothing (eq. 5), then N_out = Flip(N_in, N_sm).
+  const std::vector<Vector> consistent = flip(input_normals, smoothed);
+  int largest_vote = 0;
+  for (int c : votes)
+    largest_vote = (std::max)(largest_vote, std::abs(c));
+  const double majority_confidence = largest_vote > 0 ? double(largest_vote) * double(largest_vote) : 1.;
+  std::vector<Vector> majority_smoothed;
+  if (!smooth_normals(solver, consistent,
+                      majority_confidences(neighborhoods.graph, consistent, component, number_of_components,
+                                           majority_confidence),
+                      majority_smoothed))
+    majority_smoothed = consistent;
+  oriented = flip(input_normals, majority_smoothed);
+  return true;
+}
+
+template <typename ViewpointRange>
+std::vector<Point> to_internal_viewpoints(const ViewpointRange& range)
+{
+  std::vector<Point> viewpoints;
+  for (const auto& v : range)
+  {
+    const std::array<double, 3> c = coordinates(v);
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+      throw std::invalid_argument("orient_by_contraction_visibility: a viewpoint has a non-finite coordinate");
+    viewpoints.emplace_back(c[0], c[1], c[2]);
+  }
+  if (viewpoints.empty())
+    throw std::invalid_argument("orient_by_contraction_visibility: the viewpoint range is empty");
+  return viewpoints;
+}
+
+inline std::vector<Point> to_internal_viewpoints(internal_np::Param_not_found) { return viewcube_viewpoints(); }
+
+inline void check_parameter(bool valid, const char* message)
+{
+  if (!valid)
+    throw std::invalid_argument(std::string("orient_by_contraction_visibility: ") + message);
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+
+/**
+   \ingroup PkgOrientByContractionVisibility
+
+   Orients the normals of the range `points` by global Laplacian contraction
+   and visibility voting (Wu et al., "Orienting Raw Point Sets by Global
+   Contraction and Visibility Voting"). Only the signs of the normals change;
+   the normals written are of unit length.
+
+   The points are normalized (bounding box centred at the origin, diagonal
+   1.6); the k nearest neighbours of each point are filtered to the k/2 with
+   the smallest tangential-favoured distance; the points are contracted once
+   by a constrained Laplacian smoothing; the input and contracted points are
+   seen together from each viewpoint by the hidden point removal operator,
+   which votes a confidence c_i per point; the normals are flipped by the
+   votes and the contraction vectors, then smoothed twice with the Laplacian,
+   weighted by c_i^2 and by the majority orientation of each connected piece.
+
+   Points with non-finite coordinates, or a zero or non-finite normal, cannot
+   be oriented: they are moved to the end of the range, keeping their order
+   and their normal untouched, as `mst_orient_normals()` does with the points
+   it cannot orient. Every other point is oriented; when all are, the range
+   keeps its order. Each connected piece of the neighbour graph gets its own
+   majority, so disconnected pieces are oriented independently.
+
+   \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`
+   (neighbour search and viewpoints run in parallel); both give identical results.
+   \tparam PointRange a model of `Range` with bidirectional iterators whose value
+   type is the key type of the point and normal maps.
+   \tparam NamedParameters a sequence of named parameters.
+
+   \param points the input points, reordered as described above.
+   \param np an optional sequence of named parameters among the ones listed below.
+   A chain that uses this package's own parameters begins with one of them or
+   with `CGAL::parameters::orientation_parameters()`.
+
+   \cgalNamedParamsBegin
+     \cgalParamNBegin{point_map}
+       \cgalParamDescription{a property map associating points to the elements of `points`}
+       \cgalParamType{a model of `ReadablePropertyMap` with value type `geom_traits::Point_3`}
+       \cgalParamDefault{`CGAL::Identity_property_map<geom_traits::Point_3>`}
+     \cgalParamNEnd
+     \cgalParamNBegin{normal_map}
+       \cgalParamDescription{a property map associating normals to the elements of `points`;
+                             read as the unoriented normals, written with the oriented ones}
+       \cgalParamType{a model of `ReadWritePropertyMap` with value type `geom_traits::Vector_3`}
+       \cgalParamDefault{none: this parameter is required}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_neighbors}
+       \cgalParamDescription{k, the number of nearest neighbours searched; the k/2 with the
+                             smallest tangential-favoured distance (paper, eq. 3) are kept}
+       \cgalParamType{`std::size_t`, at least 1; larger than the number of points, it is clamped}
+       \cgalParamDefault{10}
+     \cgalParamNEnd
+     \cgalParamNBegin{attraction_weight}
+       \cgalParamDescription{W_H, the weight keeping contracted points near the input ones}
+       \cgalParamType{`double`, positive}
+       \cgalParamDefault{2}
+     \cgalParamNEnd
+     \cgalParamNBegin{contraction_weight}
+       \cgalParamDescription{W_L, the weight of the Laplacian in the contraction, in the
+                             normalized frame (inverse length)}
+       \cgalParamType{`double`, positive}
+       \cgalParamDefault{1/(5E), E the mean distance of a point to its k nearest neighbours}
+     \cgalParamNEnd
+     \cgalParamNBegin{viewpoints}
+       \cgalParamDescription{the viewpoints of the visibility voting, in the normalized frame
+                             (bounding box centred at the origin, diagonal 1.6)}
+       \cgalParamType{a range of points with `x()`, `y()`, `z()`, not empty, finite}
+       \cgalParamDefault{the 14 centres of the faces and corners of the cube [-1,1]^3}
+     \cgalParamNEnd
+     \cgalParamNBegin{hpr_radius_exponent}
+       \cgalParamDescription{gamma of the hidden point removal: the flipping sphere's radius is
+                             the largest distance to the viewpoint times 10^gamma; larger values
+                             see more points, including some that are hidden}
+       \cgalParamType{`double`, finite}
+       \cgalParamDefault{1}
+     \cgalParamNEnd
+     \cgalParamNBegin{confidence_map}
+       \cgalParamDescription{receives the visibility vote c_i of each point (0 for points that
+                             cannot be oriented)}
+       \cgalParamType{a model of `WritablePropertyMap` with value type `int`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{sparse_linear_solver}
+       \cgalParamDescription{the solver of the three symmetric positive definite systems}
+       \cgalParamType{`CGAL::Eigen_solver_traits<S>` with `S` an Eigen sparse solver for
+                      symmetric positive definite matrices}
+       \cgalParamDefault{`CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>`}
+     \cgalParamNEnd
+     \cgalParamNBegin{callback}
+       \cgalParamDescription{called with the progress in [0,1] on the calling thread; when it
+                             returns `false` the algorithm stops, every normal is left as it was,
+                             and `points.begin()` is returned}
+       \cgalParamType{`std::function<bool(double)>`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
+     \cgalParamNBegin{geom_traits}
+       \cgalParamDescription{an instance of a geometric traits class}
+       \cgalParamType{a model of `Kernel`}
+       \cgalParamDefault{the kernel deduced from the point type of `point_map`}
+     \cgalParamNEnd
+   \cgalNamedParamsEnd
+
+   \return an iterator to the first point whose normal could not be oriented
+   (`points.end()` when all were), or `points.begin()` when the callback stopped
+   the algorithm. `points.erase(result, points.end())` removes what is left unoriented.
+
+   \throws std::invalid_argument, before anything is read or written, when a
+   parameter has an impossible value (k = 0, a non-positive or non-finite
+   weight, a non-finite gamma, an empty or non-finite viewpoint range).
+   Bad data (empty range, non-finite coordinates, zero normals, duplicates,
+   degenerate configurations) never throws.
+*/
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
+          typename PointRange,
+          typename NamedParameters = parameters::Default_named_parameters>
+typename PointRange::iterator
+orient_by_contraction_visibility(PointRange& points, const NamedParameters& np = parameters::default_values())
+{
+  namespace oriented = CGAL::Orient_by_contraction_visibility;
+  using oriented::internal::Point;
+  using oriented::internal::Vector;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+
+  typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
+  typedef typename NP_helper::Point_map PointMap;
+  typedef typename NP_helper::Normal_map NormalMap;
+  typedef typename NP_helper::Geom_traits Geom_traits;
+  typedef typename Geom_traits::FT FT;
+  typedef typename Geom_traits::Vector_3 Vector_3;
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Default_solver;
+  typedef typename internal_np::Lookup_named_param_def<internal_np::sparse_linear_solver_t, NamedParameters,
+                                                       Default_solver>::reference Solver_traits;
+  typedef typename std::decay<Solver_traits>::type Solver_traits_type;
+  static_assert(NP_helper::has_normal_map(),
+                "orient_by_contraction_visibility needs a normal_map named parameter: the normals to orient");
+
+  // Parameters: checked before anything is touched.
+  const PointMap point_map = NP_helper::get_point_map(points, np);
+  const NormalMap normal_map = NP_helper::get_normal_map(points, np);
+  const auto k = choose_parameter(get_parameter(np, internal_np::number_of_neighbors),
+                                  oriented::Defaults::number_of_neighbors);
+  const double attraction_weight = choose_parameter(get_parameter(np, internal_np::attraction_weight),
+                                                    oriented::Defaults::attraction_weight);
+  const bool has_contraction_weight =
+    !parameters::is_default_parameter<NamedParameters, internal_np::contraction_weight_t>::value;
+  const double contraction_weight =
+    choose_parameter(get_parameter(np, internal_np::contraction_weight), 1.);
+  const double hpr_radius_exponent = choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent),
+                                                      oriented::Defaults::hpr_radius_exponent);
+  const std::vector<Point> viewpoints =
+    oriented::internal::to_internal_viewpoints(get_parameter(np, internal_np::viewpoints));
+  oriented::internal::check_parameter(k >= 1, "number_of_neighbors must be at least 1");
+  oriented::internal::check_parameter(std::isfinite(attraction_weight) && attraction_weight > 0.,
+                                      "attraction_weight must be positive and finite");
+  oriented::internal::check_parameter(std::isfinite(contraction_weight) && contraction_weight > 0.,
+                                      "contraction_weight must be positive and finite");
+  oriented::internal::check_parameter(std::isfinite(hpr_radius_exponent),
+                                      "hpr_radius_exponent must be finite");
+  const Default_solver default_solver;
+  const Solver_traits_type solver_traits =
+    choose_parameter(parameters::get_parameter_reference(np, internal_np::sparse_linear_solver), default_solver);
+  const oriented::internal::Progress progress{
+    choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>())};
+
+  // Read the orientable points, in range order.
+  std::vector<std::array<double, 3> > coordinates;
+  std::vector<Vector> input_normals;
+  for (const auto& element : points)
+  {
+    const auto& p = get(point_map, element);
+    const auto& n = get(normal_map, element);
+    Vector unit;
+    if (oriented::internal::orientable_normal(p, n, unit))
+    {
+      coordinates.push_back(oriented::internal::coordinates(p));
+      input_normals.push_back(unit);
+    }
+  }
+
+  std::vector<Vector> oriented_normals;
+  std::vector<int> votes;
+  if (!coordinates.empty())
+  {
+    // Step 1: the normalized frame.
+    const oriented::internal::Normalized_frame frame = oriented::internal::normalized_frame(coordinates);
+    std::vector<Point> normalized;
+    normalized.reserve(coordinates.size());
+    for (const std::array<double, 3>& c : coordinates)
+      normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
+    // Steps 2-7.
+    if (!oriented::internal::orient_normalized<ConcurrencyTag>(
+          normalized, input_normals, std::size_t(k), attraction_weight, oriented::Defaults::contraction_factor,
+          has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
+          solver_traits, progress, oriented_normals, votes))
+      return points.begin();
+  }
+
+  // Write the oriented normals and votes, then pack the unorientable points at the end.
+  typedef typename internal_np::Lookup_named_param_def<internal_np::confidence_map_t, NamedParameters,
+                                                       internal_np::Param_not_found>::type Confidence_map;
+  const Confidence_map confidence_map = get_parameter(np, internal_np::confidence_map);
+  std::size_t next = 0;
+  for (auto& element : points)
+  {
+    const bool orientable = oriented::internal::is_orientable(get(point_map, element), get(normal_map, element));
+    if (orientable)
+    {
+      const Vector& n = oriented_normals[next];
+      put(normal_map, element, Vector_3(FT(n.x()), FT(n.y()), FT(n.z())));
+    }
+    oriented::internal::put_confidence(confidence_map, element, orientable ? votes[next] : 0);
+    if (orientable)
+      ++next;
+  }
+  progress.report(1.);
+  return std::stable_partition(points.begin(), points.end(), [&](const auto& element) {
+    return oriented::internal::is_orientable(get(point_map, element), get(normal_map, element));
+  });
+}
+
+/// Same as above with the point and normal maps given as arguments, as in
+/// CGAL's older interfaces.
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
+          typename PointRange, typename PointMap, typename NormalMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+typename PointRange::iterator
+orient_by_contraction_visibility(PointRange& points, PointMap point_map, NormalMap normal_map,
+                                 const NamedParameters& np = parameters::default_values())
+{
+  return orient_by_contraction_visibility<ConcurrencyTag>(points, np.point_map(point_map).normal_map(normal_map));
+}
+
+} // namespace CGAL
+
+#endif // CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_H

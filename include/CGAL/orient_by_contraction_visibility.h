@@ -9,6 +9,7 @@
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_H
 
 #include <CGAL/Orient_by_contraction_visibility/named_parameters.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/unique_points.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
@@ -86,12 +87,12 @@ bool is_orientable(const PointLike& p, const VectorLike& n)
 }
 
 template <typename ConfidenceMap, typename Key>
-void put_confidence(const ConfidenceMap& confidence_map, const Key& key, int vote)
+void put_confidence(const ConfidenceMap& confidence_map, Key& key, int vote)
 {
   put(confidence_map, key, vote);
 }
 template <typename Key>
-void put_confidence(internal_np::Param_not_found, const Key&, int) {}
+void put_confidence(internal_np::Param_not_found, Key&, int) {}
 
 /// Progress of the stages, as shares of a typical run's time.
 struct Progress
@@ -375,18 +376,38 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
   std::vector<int> votes;
   if (!coordinates.empty())
   {
+    // Exact duplicates are oriented once, by their first copy.
+    std::vector<std::size_t> representative;
+    const std::size_t locations = oriented::internal::merge_duplicates(coordinates, representative);
+    std::vector<std::array<double, 3> > unique_coordinates(locations);
+    std::vector<Vector> unique_normals(locations);
+    for (std::size_t i = coordinates.size(); i-- > 0;)
+    {
+      unique_coordinates[representative[i]] = coordinates[i];
+      unique_normals[representative[i]] = input_normals[i];
+    }
     // Step 1: the normalized frame.
-    const oriented::internal::Normalized_frame frame = oriented::internal::normalized_frame(coordinates);
+    const oriented::internal::Normalized_frame frame = oriented::internal::normalized_frame(unique_coordinates);
     std::vector<Point> normalized;
-    normalized.reserve(coordinates.size());
-    for (const std::array<double, 3>& c : coordinates)
+    normalized.reserve(locations);
+    for (const std::array<double, 3>& c : unique_coordinates)
       normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
     // Steps 2-7.
+    std::vector<Vector> unique_oriented;
+    std::vector<int> unique_votes;
     if (!oriented::internal::orient_normalized<ConcurrencyTag>(
-          normalized, input_normals, std::size_t(k), attraction_weight, oriented::Defaults::contraction_factor,
+          normalized, unique_normals, std::size_t(k), attraction_weight, oriented::Defaults::contraction_factor,
           has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
-          solver_traits, progress, oriented_normals, votes))
+          solver_traits, progress, unique_oriented, unique_votes))
       return points.begin();
+    std::vector<Vector> representative_oriented(coordinates.size());
+    votes.resize(coordinates.size());
+    for (std::size_t i = 0; i < coordinates.size(); ++i)
+    {
+      representative_oriented[i] = unique_oriented[representative[i]];
+      votes[i] = unique_votes[representative[i]];
+    }
+    oriented_normals = oriented::internal::flip(input_normals, representative_oriented);
   }
 
   // Write the oriented normals and votes, then pack the unorientable points at the end.

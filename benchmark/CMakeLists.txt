@@ -1,0 +1,8 @@
+# Benchmark of orient_by_contraction_visibility against mst_orient_normals:
+# build/bin/orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR].
+add_executable(orientation_benchmark orientation_benchmark.cpp)
+target_link_libraries(orientation_benchmark PRIVATE CGAL::Orient_by_contraction_visibility)
+target_include_directories(orientation_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+target_compile_definitions(orientation_benchmark PRIVATE
+  CGAL_DATA_DIR="${CGAL_DATA_DIR}"
+  BENCHMARK_OUTPUT_DIR="${PROJECT_SOURCE_DIR}/doc")

@@ -1,0 +1,853 @@
+// Benchmark of CGAL::orient_by_contraction_visibility against CGAL::mst_orient_normals.
+//
+// Points are sampled on CGAL's meshes with their true normals, damaged (noise, uneven density,
+// holes, sparsity, nearby sheets), given unoriented PCA or jet normals (k = 18), and the very same
+// normals are oriented by both methods. Reported: share of outward normals, share consistent up
+// to one global sign, orientation time, peak memory, the distance to the true mesh of a Poisson
+// reconstruction from each result, and time and memory against the number of points.
+//
+// Isolation: each orientation (and each Poisson reconstruction) runs in a fresh process, this
+// program re-executed as `orientation_benchmark --child TASK IN OUT`. The child reads its input,
+// releases free heap pages (malloc_trim), resets its peak resident set size by writing "5" to
+// /proc/self/clear_refs, reads VmRSS, runs the task alone, and reads VmHWM: memory = VmHWM - VmRSS,
+// the extra resident memory of the task itself, measured in a process that ran nothing else.
+// Times are wall-clock times of the call alone (both methods may use the 2 cores through TBB).
+//
+// Usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR]
+//   --quick   a subset in a few minutes; prints Markdown tables on stdout, writes no file
+//   (none)    everything; writes DIR/benchmark_results.md and PNG plots (gnuplot) into --output
+//   --large   adds 10M points to the scale test
+//   --data    folder holding meshes/*.off (default: CGAL_DATA_DIR of the build)
+//   --output  folder for the results of the full run (default: the doc/ folder of the sources)
+
+#include "ground_truth.h"
+
+#include <CGAL/mst_orient_normals.h>
+#ifndef BENCHMARK_WITHOUT_OURS  // development switch while the public header is being written
+#include <CGAL/orient_by_contraction_visibility.h>
+#endif
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/poisson_surface_reconstruction.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Real_timer.h>
+
+#include <malloc.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#ifndef CGAL_DATA_DIR
+#define CGAL_DATA_DIR ""
+#endif
+#ifndef BENCHMARK_OUTPUT_DIR
+#define BENCHMARK_OUTPUT_DIR "doc"
+#endif
+
+namespace gt = ground_truth;
+using Point_3 = gt::Point_3;
+using Vector_3 = gt::Vector_3;
+using Mesh = gt::Mesh;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+const unsigned k_normals = 18;  // neighbours of the unoriented normal estimation and of MST
+
+// ---------------------------------------------------------------------------------------------
+// Child processes
+// ---------------------------------------------------------------------------------------------
+
+// Reads a "Name:   value kB" line of /proc/self/status; -1 if absent.
+long proc_status_kb(const char* name)
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string key = std::string(name) + ":";
+  while (std::getline(in, line))
+    if (line.compare(0, key.size(), key) == 0) return std::atol(line.c_str() + key.size());
+  return -1;
+}
+
+// Writes points and normals as: count, then x y z nx ny nz doubles per point.
+bool write_input(const std::string& path, const std::vector<Point_3>& points, const std::vector<Vector_3>& normals)
+{
+  std::ofstream out(path, std::ios::binary);
+  const std::uint64_t n = points.size();
+  out.write(reinterpret_cast<const char*>(&n), sizeof n);
+  std::vector<double> buffer;
+  buffer.reserve(6 * 65536);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v[6] = {points[i].x(), points[i].y(), points[i].z(), normals[i].x(), normals[i].y(), normals[i].z()};
+    buffer.insert(buffer.end(), v, v + 6);
+    if (buffer.size() == buffer.capacity() || i + 1 == n) {
+      out.write(reinterpret_cast<const char*>(buffer.data()), std::streamsize(buffer.size() * sizeof(double)));
+      buffer.clear();
+    }
+  }
+  return bool(out);
+}
+
+using Entry = std::tuple<Point_3, Vector_3, std::size_t>;  // point, normal, input index
+using Entry_point_map = CGAL::Nth_of_tuple_property_map<0, Entry>;
+using Entry_normal_map = CGAL::Nth_of_tuple_property_map<1, Entry>;
+
+// Reads the file of write_input() into entries indexed in input order.
+bool read_input(const std::string& path, std::vector<Entry>& entries)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::uint64_t n = 0;
+  if (!in.read(reinterpret_cast<char*>(&n), sizeof n)) return false;
+  entries.resize(n);
+  std::vector<double> v(6);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!in.read(reinterpret_cast<char*>(v.data()), 6 * sizeof(double))) return false;
+    entries[i] = Entry(Point_3(v[0], v[1], v[2]), Vector_3(v[3], v[4], v[5]), i);
+  }
+  return true;
+}
+
+// Body of `--child TASK IN OUT`. Writes OUT (text: seconds, memory kB, unoriented count) and,
+// for orientations, OUT.signs (one signed char per input point: +1 kept, -1 flipped, 0 not
+// oriented); for "poisson", OUT.off. Returns the exit code.
+int child_main(const std::string& task, const std::string& in_path, const std::string& out_path)
+{
+  std::vector<Entry> entries;
+  if (!read_input(in_path, entries)) { std::cerr << "child: cannot read " << in_path << std::endl; return 3; }
+  std::vector<Vector_3> input_normals(entries.size());
+  for (const Entry& e : entries) input_normals[std::get<2>(e)] = std::get<1>(e);
+
+  malloc_trim(0);
+  { std::ofstream clear("/proc/self/clear_refs"); clear << "5"; }  // reset VmHWM to VmRSS
+  const long base_kb = proc_status_kb("VmRSS");
+  const auto np = CGAL::parameters::point_map(Entry_point_map()).normal_map(Entry_normal_map());
+
+  CGAL::Real_timer timer;
+  timer.start();
+  std::vector<Entry>::iterator unoriented = entries.end();
+  Mesh reconstruction;
+  bool ok = true;
+  if (task == "mst") {
+    unoriented = CGAL::mst_orient_normals(entries, k_normals, np);
+  } else if (task == "ours") {
+#ifndef BENCHMARK_WITHOUT_OURS
+    unoriented = CGAL::orient_by_contraction_visibility(entries, np);
+#else
+    return 5;
+#endif
+  } else if (task == "poisson") {
+    const double spacing = CGAL::compute_average_spacing<gt::Concurrency_tag>(entries, 6, np);
+    ok = CGAL::poisson_surface_reconstruction_delaunay(entries.begin(), entries.end(), Entry_point_map(),
+                                                       Entry_normal_map(), reconstruction, spacing);
+  } else {
+    std::cerr << "child: unknown task " << task << std::endl;
+    return 2;
+  }
+  timer.stop();
+  const long peak_kb = proc_status_kb("VmHWM");
+
+  std::ofstream out(out_path);
+  out << timer.time() << ' ' << std::max(0L, peak_kb - base_kb) << ' ' << (entries.end() - unoriented) << '\n';
+  if (task == "poisson") {
+    if (!ok || !CGAL::IO::write_polygon_mesh(out_path + ".off", reconstruction, CGAL::parameters::stream_precision(17)))
+      return 4;
+  } else {
+    std::vector<signed char> signs(entries.size(), 0);
+    for (auto it = entries.begin(); it != entries.end(); ++it) {
+      const std::size_t i = std::get<2>(*it);
+      signs[i] = it >= unoriented ? 0 : (std::get<1>(*it) * input_normals[i] < 0. ? -1 : 1);
+    }
+    std::ofstream s(out_path + ".signs", std::ios::binary);
+    s.write(reinterpret_cast<const char*>(signs.data()), std::streamsize(signs.size()));
+  }
+  return out ? 0 : 4;
+}
+
+std::string g_temp_dir;  // private folder for the files exchanged with children
+
+// What a child reports.
+struct Child_result {
+  bool ok = false;
+  std::string error;
+  double seconds = 0.;
+  double memory_mb = 0.;
+  std::size_t unoriented = 0;
+  std::vector<Vector_3> normals;  // orientations: the oriented normals in input order
+  Mesh mesh;                      // poisson: the reconstruction
+};
+
+// ": <last line>" of a child's message log that explains a failure (CGAL's "Explanation:" first), or "".
+std::string last_message(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line, last, explanation;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    last = line;
+    if (line.compare(0, 12, "Explanation:") == 0) explanation = line.substr(12);
+  }
+  const std::string m = explanation.empty() ? last : explanation;
+  return m.empty() ? "" : ": " + m.substr(m.find_first_not_of(' '), 80);
+}
+
+// Runs `this program --child task` on points and normals; kills it after timeout seconds.
+Child_result run_child(const std::string& task, const std::vector<Point_3>& points,
+                       const std::vector<Vector_3>& normals, double timeout)
+{
+  Child_result r;
+  static int counter = 0;
+  const std::string in = g_temp_dir + "/in" + std::to_string(counter) + ".bin";
+  const std::string out = g_temp_dir + "/out" + std::to_string(counter++) + ".txt";
+  if (!write_input(in, points, normals)) { r.error = "cannot write " + in; return r; }
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  if (pid < 0) { r.error = "fork failed"; return r; }
+  if (pid == 0) {
+    const int log = open((out + ".log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);  // child's messages
+    if (log >= 0) dup2(log, 2);
+    execl("/proc/self/exe", "orientation_benchmark", "--child", task.c_str(), in.c_str(), out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  const auto start = std::chrono::steady_clock::now();
+  bool killed = false;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() > timeout && !killed) {
+      kill(pid, SIGKILL);
+      killed = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::remove(in.c_str());
+  if (killed) r.error = "timeout";
+  else if (WIFSIGNALED(status)) r.error = "crashed (signal " + std::to_string(WTERMSIG(status)) + ")";
+  else if (WEXITSTATUS(status) != 0) r.error = "exit code " + std::to_string(WEXITSTATUS(status));
+  if (!r.error.empty()) r.error += last_message(out + ".log");
+  std::ifstream summary(out);
+  double kb = 0.;
+  if (r.error.empty() && !(summary >> r.seconds >> kb >> r.unoriented)) r.error = "no result";
+  r.memory_mb = kb / 1024.;
+  if (r.error.empty() && task == "poisson") {
+    if (!gt::load_mesh(out + ".off", r.mesh)) r.error = "empty reconstruction";
+  } else if (r.error.empty()) {
+    std::vector<signed char> signs(points.size());
+    std::ifstream s(out + ".signs", std::ios::binary);
+    if (!s.read(reinterpret_cast<char*>(signs.data()), std::streamsize(signs.size()))) r.error = "no signs";
+    r.normals.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) r.normals[i] = signs[i] < 0 ? -normals[i] : normals[i];
+  }
+  std::remove(out.c_str());
+  std::remove((out + ".off").c_str());
+  std::remove((out + ".signs").c_str());
+  std::remove((out + ".log").c_str());
+  r.ok = r.error.empty();
+  return r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Models and cases
+// ---------------------------------------------------------------------------------------------
+
+// A mesh with its name and a few facts.
+struct Model {
+  std::string name;
+  Mesh mesh;
+  bool closed = false;
+  std::size_t components = 0;
+};
+
+// Thin closed box 1 x 1 x thickness: two parallel sheets close together.
+Mesh make_plate(double thickness)
+{
+  Mesh m;
+  const double t = thickness;
+  CGAL::make_hexahedron(Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(1, 1, 0), Point_3(0, 1, 0),
+                        Point_3(0, 1, t), Point_3(0, 0, t), Point_3(1, 0, t), Point_3(1, 1, t), m);
+  PMP::triangulate_faces(m);
+  return m;
+}
+
+// Loads a model of the data folder (or builds "plate"); makes closed meshes outward oriented.
+bool load_model(const std::string& data, const std::string& name, Model& model)
+{
+  model.name = name;
+  if (name == "plate") model.mesh = make_plate(0.02);
+  else if (!gt::load_mesh(data + "/meshes/" + name + ".off", model.mesh)) return false;
+  model.closed = CGAL::is_closed(model.mesh);
+  if (model.closed && !PMP::is_outward_oriented(model.mesh)) {
+    std::cerr << "note: " << name << " is inward oriented; reversing it" << std::endl;
+    PMP::reverse_face_orientations(model.mesh);
+  }
+  auto fcc = model.mesh.add_property_map<Mesh::Face_index, std::size_t>("f:cc").first;
+  model.components = PMP::connected_components(model.mesh, fcc);
+  model.mesh.remove_property_map(fcc);
+  return true;
+}
+
+// One benchmark input: a damaged sample of a model.
+struct Case {
+  std::string model, defect;
+  const Model* source = nullptr;
+  gt::Sample sample;
+  std::string name() const { return model + " " + defect; }
+};
+
+// Samples model with n points and applies defect ("clean", "noise X%", "non-uniform", "holes", "sparse").
+Case make_case(const Model& model, const std::string& defect, std::size_t n, unsigned seed)
+{
+  Case c;
+  c.model = model.name;
+  c.defect = defect;
+  c.source = &model;
+  const std::size_t sparse_n = 3000;
+  c.sample = gt::sample_mesh(model.mesh, defect == "sparse" ? sparse_n : n, seed);
+  if (defect.compare(0, 6, "noise ") == 0) gt::add_fixed_distance_noise(c.sample, std::atof(defect.c_str() + 6) / 100., seed + 1);
+  else if (defect == "non-uniform") gt::make_nonuniform(c.sample, seed + 1);
+  else if (defect == "holes") gt::cut_holes(c.sample, 8, 0.04, seed + 1);
+  return c;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Measures
+// ---------------------------------------------------------------------------------------------
+
+// Result of one orienter on one input.
+struct Orientation {
+  bool ok = false;
+  std::string error;
+  double outward = 0., consistent = 0., seconds = 0., memory_mb = 0.;
+  std::size_t unoriented = 0;
+  std::vector<Vector_3> normals;
+};
+
+// Orients normals with "mst" or "ours" in a child process and scores the result.
+Orientation orient(const std::string& method, const gt::Sample& s, const std::vector<Vector_3>& normals, double timeout)
+{
+  Child_result r = run_child(method, s.points, normals, timeout);
+  Orientation o;
+  o.ok = r.ok;
+  o.error = r.error;
+  if (!r.ok) return o;
+  o.seconds = r.seconds;
+  o.memory_mb = r.memory_mb;
+  o.unoriented = r.unoriented;
+  o.outward = gt::outward_share(r.normals, s.true_normals);
+  o.consistent = gt::consistent_share(r.normals, s.true_normals);
+  o.normals = std::move(r.normals);
+  return o;
+}
+
+// Distance of a reconstruction to the true mesh, in % of the bbox diagonal of the true mesh.
+struct Distance {
+  bool ok = false;
+  std::string error;
+  double to_truth = 0., from_truth = 0., mean = 0., seconds = 0.;
+};
+
+// Mean distance from points sampled on a to mesh b.
+double mean_distance(const Mesh& a, const Mesh& b, std::size_t n)
+{
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<gt::Epick, Primitive>>;
+  Tree tree(faces(b).first, faces(b).second, b);
+  tree.accelerate_distance_queries();
+  const gt::Sample s = gt::sample_mesh(a, n, 7);
+  double sum = 0.;
+  for (const Point_3& p : s.points) sum += std::sqrt(tree.squared_distance(p));
+  return s.points.empty() ? 0. : sum / double(s.points.size());
+}
+
+// Poisson reconstruction from points and normals in a child, then its distances to the true mesh.
+Distance reconstruct(const gt::Sample& s, const std::vector<Vector_3>& normals, const Mesh& truth, double timeout)
+{
+  Distance d;
+  Child_result r = run_child("poisson", s.points, normals, timeout);
+  d.seconds = r.seconds;
+  if (!r.ok) { d.error = r.error; return d; }
+  std::vector<Point_3> vertices(truth.points().begin(), truth.points().end());
+  const double scale = 100. / gt::bbox_diagonal(vertices);
+  const std::size_t samples = 20000;
+  const auto np = CGAL::parameters::use_random_uniform_sampling(true).number_of_points_on_faces(samples);
+  d.to_truth = scale * PMP::approximate_Hausdorff_distance<gt::Concurrency_tag>(r.mesh, truth, np);
+  d.from_truth = scale * PMP::approximate_Hausdorff_distance<gt::Concurrency_tag>(truth, r.mesh, np);
+  d.mean = scale * 0.5 * (mean_distance(r.mesh, truth, samples) + mean_distance(truth, r.mesh, samples));
+  d.ok = true;
+  return d;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Formatting
+// ---------------------------------------------------------------------------------------------
+
+std::string fixed(double v, int digits)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// An error without its explanation (the part before ':'), for table cells.
+std::string short_error(const std::string& e) { return e.substr(0, e.find(':')); }
+
+std::string percent(const Orientation& o, double share) { return o.ok ? fixed(100. * share, 2) : "fail"; }
+
+std::string seconds(const Orientation& o) { return o.ok ? fixed(o.seconds, o.seconds < 10 ? 2 : 1) : short_error(o.error); }
+
+std::string megabytes(const Orientation& o) { return o.ok ? fixed(o.memory_mb, 0) : "-"; }
+
+std::string distances(const Distance& d)
+{
+  if (!d.ok) return short_error(d.error) + " | | ";
+  return fixed(d.to_truth, 2) + " | " + fixed(d.from_truth, 2) + " | " + fixed(d.mean, 3);
+}
+
+// Appends " (k unoriented)" when an orienter left points unoriented.
+std::string unoriented_note(const Orientation& o)
+{
+  return o.ok && o.unoriented > 0 ? " (" + std::to_string(o.unoriented) + " unoriented)" : "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Benchmarks
+// ---------------------------------------------------------------------------------------------
+
+struct Options {
+  bool quick = false, large = false;
+  std::string data = CGAL_DATA_DIR, output = BENCHMARK_OUTPUT_DIR;
+};
+
+// One accuracy row: a case, a normal estimator, both orientations.
+struct Accuracy_row {
+  std::string model, defect, estimator;
+  std::size_t n = 0;
+  double input_outward = 0.;  // outward share of the unoriented normals given to both
+  Orientation mst, ours;
+};
+
+// One Poisson row: distances of the reconstructions from true, MST and our normals.
+struct Poisson_row {
+  std::string name;
+  std::size_t n = 0;
+  Distance truth, mst, ours;
+};
+
+// One scale row.
+struct Scale_row {
+  std::size_t n = 0;
+  double estimation_seconds = 0.;
+  Orientation mst, ours;
+};
+
+std::vector<Vector_3> estimate(const std::string& estimator, const std::vector<Point_3>& points)
+{
+  return estimator == "jet" ? gt::jet_normals(points, k_normals) : gt::pca_normals(points, k_normals);
+}
+
+// Scores both orienters on every case with every estimator; reconstructs the cases listed in poisson_cases.
+void run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>& estimators,
+                  const std::vector<std::string>& poisson_cases, std::vector<Accuracy_row>& rows,
+                  std::vector<Poisson_row>& poisson)
+{
+  std::size_t done = 0;
+  for (const Case& c : cases) {
+    for (const std::string& estimator : estimators) {
+      ++done;
+      Accuracy_row row;
+      row.model = c.model;
+      row.defect = c.defect;
+      row.estimator = estimator;
+      row.n = c.sample.points.size();
+      const std::vector<Vector_3> normals = estimate(estimator, c.sample.points);
+      row.input_outward = gt::outward_share(normals, c.sample.true_normals);
+      row.mst = orient("mst", c.sample, normals, 1800);
+      row.ours = orient("ours", c.sample, normals, 1800);
+      std::cerr << "[" << done << "/" << cases.size() * estimators.size() << "] " << c.name() << " " << estimator
+                << " n=" << row.n << ": MST " << percent(row.mst, row.mst.outward) << " % in " << seconds(row.mst)
+                << " s, ours " << percent(row.ours, row.ours.outward) << " % in " << seconds(row.ours) << " s"
+                << std::endl;
+      for (const Orientation* o : {&row.mst, &row.ours})
+        if (!o->ok) std::cerr << "    " << (o == &row.mst ? "MST" : "ours") << " failed: " << o->error << std::endl;
+      const bool recon = estimator == estimators.front() &&
+                         std::find(poisson_cases.begin(), poisson_cases.end(), c.name()) != poisson_cases.end();
+      if (recon) {
+        Poisson_row p;
+        p.name = c.name() + " " + estimator;
+        p.n = row.n;
+        p.truth = reconstruct(c.sample, c.sample.true_normals, c.source->mesh, 900);
+        if (row.mst.ok) p.mst = reconstruct(c.sample, row.mst.normals, c.source->mesh, 900);
+        else p.mst.error = "no normals";
+        if (row.ours.ok) p.ours = reconstruct(c.sample, row.ours.normals, c.source->mesh, 900);
+        else p.ours.error = "no normals";
+        for (const Distance* d : {&p.truth, &p.mst, &p.ours})
+          if (!d->ok) std::cerr << "    Poisson failed: " << d->error << std::endl;
+        std::cerr << "    Poisson mean distance (% diag): truth " << (p.truth.ok ? fixed(p.truth.mean, 3) : p.truth.error)
+                  << ", MST " << (p.mst.ok ? fixed(p.mst.mean, 3) : p.mst.error) << ", ours "
+                  << (p.ours.ok ? fixed(p.ours.mean, 3) : p.ours.error) << " (reconstructions "
+                  << fixed(p.truth.seconds + p.mst.seconds + p.ours.seconds, 1) << " s)" << std::endl;
+        poisson.push_back(std::move(p));
+      }
+      row.mst.normals.clear();
+      row.mst.normals.shrink_to_fit();
+      row.ours.normals.clear();
+      row.ours.normals.shrink_to_fit();
+      rows.push_back(std::move(row));
+    }
+  }
+}
+
+// Time and memory of both orienters on one model at several sizes (PCA normals, clean).
+std::vector<Scale_row> run_scale(const Model& model, const std::vector<std::size_t>& sizes)
+{
+  std::vector<Scale_row> rows;
+  for (std::size_t n : sizes) {
+    Scale_row row;
+    row.n = n;
+    const gt::Sample s = gt::sample_mesh(model.mesh, n, 11);
+    CGAL::Real_timer timer;
+    timer.start();
+    const std::vector<Vector_3> normals = gt::pca_normals(s.points, k_normals);
+    timer.stop();
+    row.estimation_seconds = timer.time();
+    row.mst = orient("mst", s, normals, 7200);
+    row.ours = orient("ours", s, normals, 7200);
+    std::cerr << "[scale] " << model.name << " n=" << n << ": MST " << seconds(row.mst) << " s "
+              << megabytes(row.mst) << " MB, ours " << seconds(row.ours) << " s " << megabytes(row.ours) << " MB"
+              << std::endl;
+    row.mst.normals.clear();
+    row.ours.normals.clear();
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string accuracy_table(const std::vector<Accuracy_row>& rows, bool full)
+{
+  std::ostringstream t;
+  if (full) {
+    t << "| case | normals | n | input outward % | MST outward % | MST consistent % | MST s | MST MB | ours outward % | ours consistent % | ours s | ours MB |\n"
+      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& r : rows)
+      t << "| " << r.model << " " << r.defect << " | " << r.estimator << " | " << r.n << " | "
+        << fixed(100. * r.input_outward, 2) << " | "
+        << percent(r.mst, r.mst.outward) << unoriented_note(r.mst) << " | " << percent(r.mst, r.mst.consistent)
+        << " | " << seconds(r.mst) << " | " << megabytes(r.mst) << " | " << percent(r.ours, r.ours.outward)
+        << unoriented_note(r.ours) << " | " << percent(r.ours, r.ours.consistent) << " | " << seconds(r.ours)
+        << " | " << megabytes(r.ours) << " |\n";
+  } else {
+    t << "| case | n | MST outward % | MST consistent % | MST s | ours outward % | ours consistent % | ours s |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const auto& r : rows)
+      t << "| " << r.model << " " << r.defect << " " << r.estimator << " | " << r.n << " | "
+        << percent(r.mst, r.mst.outward) << unoriented_note(r.mst) << " | " << percent(r.mst, r.mst.consistent)
+        << " | " << seconds(r.mst) << " | " << percent(r.ours, r.ours.outward) << unoriented_note(r.ours) << " | "
+        << percent(r.ours, r.ours.consistent) << " | " << seconds(r.ours) << " |\n";
+  }
+  return t.str();
+}
+
+std::string poisson_table(const std::vector<Poisson_row>& rows)
+{
+  std::ostringstream t;
+  t << "| case | n | true normals: rec→mesh | mesh→rec | mean | MST: rec→mesh | mesh→rec | mean | ours: rec→mesh | mesh→rec | mean |\n"
+    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : rows)
+    t << "| " << r.name << " | " << r.n << " | " << distances(r.truth) << " | " << distances(r.mst) << " | "
+      << distances(r.ours) << " |\n";
+  return t.str();
+}
+
+// Mean outward % over models for each defect and estimator.
+std::string summary_table(const std::vector<Accuracy_row>& rows, const std::vector<std::string>& defects,
+                          const std::vector<std::string>& estimators)
+{
+  std::ostringstream t;
+  t << "| defect | normals | models | MST mean outward % | MST worst % | ours mean outward % | ours worst % |\n"
+    << "|---|---|---:|---:|---:|---:|---:|\n";
+  for (const std::string& d : defects)
+    for (const std::string& e : estimators) {
+      double sum_mst = 0., sum_ours = 0., worst_mst = 1., worst_ours = 1.;
+      std::size_t count = 0;
+      for (const auto& r : rows)
+        if (r.defect == d && r.estimator == e) {
+          ++count;
+          const double m = r.mst.ok ? r.mst.outward : 0., o = r.ours.ok ? r.ours.outward : 0.;  // failure = 0 %
+          sum_mst += m;
+          sum_ours += o;
+          worst_mst = std::min(worst_mst, m);
+          worst_ours = std::min(worst_ours, o);
+        }
+      if (count == 0) continue;
+      t << "| " << d << " | " << e << " | " << count << " | " << fixed(100. * sum_mst / count, 2) << " | "
+        << fixed(100. * worst_mst, 2) << " | " << fixed(100. * sum_ours / count, 2) << " | "
+        << fixed(100. * worst_ours, 2) << " |\n";
+    }
+  return t.str();
+}
+
+// Rows where our outward share is more than 0.5 points below MST's (or ours failed), as a Markdown list.
+std::string below_mst(const std::vector<Accuracy_row>& rows)
+{
+  std::ostringstream t;
+  for (const auto& r : rows)
+    if (r.mst.ok && (!r.ours.ok || r.ours.outward < r.mst.outward - 0.005))
+      t << "- " << r.model << " " << r.defect << " " << r.estimator << ": ours "
+        << (r.ours.ok ? fixed(100. * r.ours.outward, 2) + " %" : r.ours.error) << ", MST "
+        << fixed(100. * r.mst.outward, 2) << " %\n";
+  const std::string list = t.str();
+  return list.empty() ? "none\n" : list;
+}
+
+std::string scale_table(const std::vector<Scale_row>& rows)
+{
+  std::ostringstream t;
+  t << "| n | PCA normals s | MST s | MST MB | MST outward % | ours s | ours MB | ours outward % |\n"
+    << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : rows)
+    t << "| " << r.n << " | " << fixed(r.estimation_seconds, 2) << " | " << seconds(r.mst) << " | "
+      << megabytes(r.mst) << " | " << percent(r.mst, r.mst.outward) << " | " << seconds(r.ours) << " | "
+      << megabytes(r.ours) << " | " << percent(r.ours, r.ours.outward) << " |\n";
+  return t.str();
+}
+
+// Writes data files and runs gnuplot for the two figures; false if gnuplot failed or is missing.
+bool plot(const std::string& dir, const std::vector<Accuracy_row>& rows, const std::vector<std::string>& noise_models,
+          const std::vector<Scale_row>& scale, const std::string& scale_model)
+{
+  // accuracy against noise: one block per model, columns noise %, MST outward %, ours outward %
+  const std::string noise_dat = g_temp_dir + "/noise.dat";
+  {
+    std::ofstream d(noise_dat);
+    for (const std::string& m : noise_models) {
+      d << "\"" << m << "\"\n";
+      for (const std::string level : {"clean", "noise 0.5%", "noise 1%", "noise 3%"})
+        for (const auto& r : rows)
+          if (r.model == m && r.defect == level && r.estimator == "PCA")
+            d << (level == "clean" ? 0. : std::atof(level.c_str() + 6)) << ' '
+              << (r.mst.ok ? 100. * r.mst.outward : NAN) << ' ' << (r.ours.ok ? 100. * r.ours.outward : NAN) << '\n';
+      d << "\n\n";
+    }
+  }
+  const std::string scale_dat = g_temp_dir + "/scale.dat";
+  {
+    std::ofstream d(scale_dat);
+    for (const auto& r : scale)
+      d << r.n << ' ' << (r.mst.ok ? r.mst.seconds : NAN) << ' ' << (r.ours.ok ? r.ours.seconds : NAN) << ' '
+        << (r.mst.ok ? r.mst.memory_mb : NAN) << ' ' << (r.ours.ok ? r.ours.memory_mb : NAN) << '\n';
+  }
+  const std::string script = g_temp_dir + "/plots.gp";
+  {
+    std::ofstream g(script);
+    g << "set terminal pngcairo size 1200,500 font ',10' noenhanced\n"
+      << "set output '" << dir << "/benchmark_accuracy_noise.png'\n"
+      << "set multiplot layout 1,2 title 'Share of outward normals against noise (PCA normals, k = 18)'\n"
+      << "set xlabel 'noise: displacement in % of the bounding-box diagonal'\nset ylabel 'outward %'\n"
+      << "set yrange [0:100]\nset xrange [-0.1:3.1]\nset grid\nset key bottom left\n"
+      << "set title 'mst_orient_normals'\n"
+      << "plot for [i=0:" << noise_models.size() - 1 << "] '" << noise_dat
+      << "' index i using 1:2 with linespoints title columnheader(1)\n"
+      << "set title 'orient_by_contraction_visibility'\n"
+      << "plot for [i=0:" << noise_models.size() - 1 << "] '" << noise_dat
+      << "' index i using 1:3 with linespoints title columnheader(1)\n"
+      << "unset multiplot\n"
+      << "set output '" << dir << "/benchmark_scale.png'\n"
+      << "set multiplot layout 1,2 title 'Cost against size (" << scale_model << ", PCA normals)'\n"
+      << "set logscale xy\nset xrange [*:*]\nset yrange [*:*]\nset grid\nset key top left\nset xlabel 'points'\n"
+      << "set title 'orientation time'\nset ylabel 'seconds'\n"
+      << "plot '" << scale_dat << "' using 1:2 with linespoints title 'mst_orient_normals', '' using 1:3 "
+         "with linespoints title 'orient_by_contraction_visibility'\n"
+      << "set title 'peak memory (extra resident set)'\nset ylabel 'MB'\n"
+      << "plot '" << scale_dat << "' using 1:4 with linespoints title 'mst_orient_normals', '' using 1:5 "
+         "with linespoints title 'orient_by_contraction_visibility'\n"
+      << "unset multiplot\n";
+  }
+  return std::system(("gnuplot '" + script + "'").c_str()) == 0;
+}
+
+// A one-line error and a non-zero exit.
+[[noreturn]] void fail(const std::string& message)
+{
+  std::cerr << "orientation_benchmark: error: " << message << std::endl;
+  std::exit(2);
+}
+
+bool is_directory(const std::string& path)
+{
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string today()
+{
+  char buffer[32];
+  const std::time_t t = std::time(nullptr);
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d", std::localtime(&t));
+  return buffer;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if (argc == 5 && std::string(argv[1]) == "--child") return child_main(argv[2], argv[3], argv[4]);
+
+  Options opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--quick") opt.quick = true;
+    else if (a == "--large") opt.large = true;
+    else if ((a == "--data" || a == "--output") && i + 1 < argc) (a == "--data" ? opt.data : opt.output) = argv[++i];
+    else if (a == "--help" || a == "-h") {
+      std::cout << "usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR]\n";
+      return 0;
+    } else fail("bad option '" + a + "' (usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR])");
+  }
+  if (opt.data.empty()) fail("no data folder: pass --data DIR (CGAL's data, holding meshes/)");
+  if (!is_directory(opt.data + "/meshes")) fail("no meshes/ folder in data folder '" + opt.data + "'");
+  if (!opt.quick && !is_directory(opt.output)) fail("output folder '" + opt.output + "' does not exist");
+
+  char temp[] = "/tmp/orientation_benchmark.XXXXXX";
+  if (!mkdtemp(temp)) fail("cannot create a temporary folder in /tmp");
+  g_temp_dir = temp;
+
+  // Models: closed and open, thin parts (blade), several components (blobby_3cc), nearby sheets (plate).
+  const std::vector<std::string> model_names =
+      opt.quick ? std::vector<std::string>{"bunny00", "blade", "man", "blobby_3cc", "plate"}
+                : std::vector<std::string>{"bunny00", "armadillo", "blade", "man", "lion", "dino",
+                                           "elephant", "blobby_3cc", "plate"};
+  std::map<std::string, Model> models;
+  std::ostringstream models_table;
+  models_table << "| model | triangles | closed | components |\n|---|---:|---|---:|\n";
+  for (const std::string& name : model_names) {
+    if (!load_model(opt.data, name, models[name])) fail("cannot read mesh '" + opt.data + "/meshes/" + name + ".off'");
+    const Model& m = models[name];
+    std::cerr << "model " << name << ": " << num_faces(m.mesh) << " triangles, " << (m.closed ? "closed" : "open")
+              << ", " << m.components << " component(s)" << std::endl;
+    models_table << "| " << name << " | " << num_faces(m.mesh) << " | " << (m.closed ? "yes" : "no") << " | "
+                 << m.components << " |\n";
+  }
+
+  const std::size_t n = opt.quick ? 30000 : 50000;
+  std::vector<std::string> defects = {"clean", "noise 0.5%", "noise 1%", "noise 3%", "non-uniform", "holes", "sparse"};
+  std::vector<Case> cases;
+  unsigned seed = 1;
+  for (const std::string& name : model_names) {
+    seed += 10;
+    if (opt.quick) {
+      for (const std::string& d : {"clean", "noise 1%"}) cases.push_back(make_case(models[name], d, n, seed));
+      if (name == "bunny00")
+        for (const std::string& d : {"non-uniform", "holes", "sparse"}) cases.push_back(make_case(models[name], d, n, seed));
+    } else {
+      for (const std::string& d : defects) cases.push_back(make_case(models[name], d, n, seed));
+    }
+  }
+  const std::vector<std::string> estimators = opt.quick ? std::vector<std::string>{"PCA"}
+                                                        : std::vector<std::string>{"PCA", "jet"};
+  std::vector<std::string> poisson_cases;
+  if (opt.quick) poisson_cases = {"bunny00 clean", "blade noise 1%"};
+  else
+    for (const std::string& name : model_names)
+      for (const std::string& d : {"clean", "noise 1%"}) poisson_cases.push_back(name + " " + d);
+
+  CGAL::Real_timer total;
+  total.start();
+  std::vector<Accuracy_row> accuracy;
+  std::vector<Poisson_row> poisson;
+  run_accuracy(cases, estimators, poisson_cases, accuracy, poisson);
+
+  const std::string scale_model = "armadillo";
+  Model scale_source;
+  if (!load_model(opt.data, scale_model, scale_source)) fail("cannot read mesh '" + scale_model + "'");
+  std::vector<std::size_t> sizes = opt.quick ? std::vector<std::size_t>{10000, 100000}
+                                             : std::vector<std::size_t>{10000, 100000, 1000000};
+  if (opt.large) sizes.push_back(10000000);
+  const std::vector<Scale_row> scale = run_scale(scale_source, sizes);
+  total.stop();
+
+  const std::string accuracy_md = accuracy_table(accuracy, !opt.quick);
+  const std::string poisson_md = poisson_table(poisson);
+  const std::string scale_md = scale_table(scale);
+  const std::string models_md = models_table.str();
+  std::cerr << "cases where ours is more than 0.5 points below MST:\n" << below_mst(accuracy);
+  int status = 0;
+  if (opt.quick) {
+    std::cout << "## Orientation (" << n << " points unless sparse, PCA normals k = " << k_normals << ")\n\n"
+              << accuracy_md << "\n## Poisson reconstruction: distance to the true mesh, % of its bbox diagonal\n\n"
+              << poisson_md << "\n## Scale (" << scale_model << ", clean)\n\n" << scale_md;
+  } else {
+    const std::string md_path = opt.output + "/benchmark_results.md";
+    std::ofstream md(md_path);
+    md << "# Benchmark: orient_by_contraction_visibility against mst_orient_normals\n\n"
+       << "Generated by `build/bin/orientation_benchmark`" << (opt.large ? " --large" : "") << " on " << today()
+       << " (" << std::thread::hardware_concurrency() << " hardware threads), in " << fixed(total.time() / 60., 1)
+       << " min.\n\n"
+       << "Points are sampled uniformly by area on CGAL's meshes (data/meshes) with the face normal as truth; "
+       << "`plate` is a closed 1 x 1 x 0.02 box (two sheets 0.02 apart). Defects: fixed-distance noise (every "
+       << "point moved by exactly that share of the bounding-box diagonal in a random direction, paper Fig. 6), "
+       << "non-uniform density (a point kept with probability 0.02 + 0.98 t^2 along x), 8 holes of radius 4 % of "
+       << "the diagonal, sparse (3000 points). Both orienters get the very same unoriented normals (PCA or jet, "
+       << "k = " << k_normals << "); `mst_orient_normals` uses k = " << k_normals
+       << ", `orient_by_contraction_visibility` its defaults.\n\n"
+       << "Outward %: share of normals with n . n_true > 0. Consistent %: the same up to one global sign. "
+       << "Input outward %: the same for the unoriented normals given to both (what doing nothing scores). "
+       << "\"k unoriented\": points an orienter reported as not oriented (their normals are left as given). "
+       << "Time: wall-clock time of the orientation call alone. Memory: extra peak resident memory of the call, "
+       << "measured in a fresh process per call (VmHWM after the call minus VmRSS before it, the peak reset "
+       << "through /proc/self/clear_refs), so neither orienter sees the other's memory.\n\n"
+       << "## Models\n\n" << models_md
+       << "\n## Summary: mean over models\n\n" << summary_table(accuracy, defects, estimators)
+       << "\nCases where orient_by_contraction_visibility is more than 0.5 points below mst_orient_normals:\n\n" << below_mst(accuracy)
+       << "\n## Orientation accuracy\n\n" << accuracy_md
+       << "\n![accuracy against noise](benchmark_accuracy_noise.png)\n\n"
+       << "## What flipped normals cost: Poisson reconstruction\n\n"
+       << "`poisson_surface_reconstruction_delaunay` (default parameters, spacing = average spacing over 6 "
+       << "neighbours) from the true normals and from each orienter's normals (PCA). Distances in % of the true "
+       << "mesh's bounding-box diagonal: approximate Hausdorff distance from the reconstruction to the mesh and "
+       << "from the mesh to the reconstruction (`PMP::approximate_Hausdorff_distance`, 20000 random points), and "
+       << "the mean of both mean point-to-surface distances. Open meshes (blade, blobby_3cc) cost even true "
+       << "normals some distance: Poisson closes them.\n\n"
+       << poisson_md << "\n## Scale\n\n" << scale_model << ", clean samples, PCA normals (k = " << k_normals
+       << ").\n\n" << scale_md << "\n![time and memory against size](benchmark_scale.png)\n";
+    if (!md) fail("cannot write " + md_path);
+    std::cerr << "wrote " << md_path << std::endl;
+    std::vector<std::string> noise_models(model_names.begin(), model_names.end());
+    if (!plot(opt.output, accuracy, noise_models, scale, scale_model)) {
+      std::cerr << "orientation_benchmark: error: gnuplot failed or is missing (apt-get install gnuplot-nox)" << std::endl;
+      status = 1;
+    } else {
+      std::cerr << "wrote " << opt.output << "/benchmark_accuracy_noise.png and benchmark_scale.png" << std::endl;
+    }
+  }
+  std::remove((g_temp_dir + "/noise.dat").c_str());
+  std::remove((g_temp_dir + "/scale.dat").c_str());
+  std::remove((g_temp_dir + "/plots.gp").c_str());
+  rmdir(g_temp_dir.c_str());
+  return status;
+}

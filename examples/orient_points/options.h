@@ -1,0 +1,417 @@
+// Command line of the orient_points example: the options, their defaults,
+// their checks and the --help text. Every check that can be made before the
+// input is read is made here, so a wrong command line fails before any work.
+
+#ifndef ORIENT_POINTS_OPTIONS_H
+#define ORIENT_POINTS_OPTIONS_H
+
+#include <CGAL/orient_by_contraction_visibility.h> // Defaults
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace orient_points {
+
+/// What went wrong, in one line, for the user.
+struct Error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+enum class Normals { jet, pca, input };
+enum class Method { contraction_visibility, mst, none };
+
+struct Options
+{
+  std::string input;
+  std::string output;
+  Normals normals = Normals::jet;
+  std::size_t normal_neighbors = 18;
+  Method method = Method::contraction_visibility;
+
+  // CGAL::orient_by_contraction_visibility(), with the library's defaults.
+  // contraction_weight unset: W_L = 1/(5E), E computed from the input.
+  std::size_t neighbors = CGAL::Orient_by_contraction_visibility::Defaults::number_of_neighbors;
+  std::size_t viewpoint_count = 14;
+  std::string viewpoints_file;
+  double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
+  double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
+  std::optional<double> contraction_weight;
+
+  // CGAL::mst_orient_normals()
+  std::size_t mst_neighbors = 18;
+
+  bool ascii = false;
+  bool confidence = false;
+  bool drop_unoriented = false;
+  std::string reconstruct;
+  std::string render;
+  int width = 800;
+  int height = 800;
+  std::optional<std::array<double, 3>> view;
+  std::array<double, 3> up = {{0., 1., 0.}};
+  bool quiet = false;
+  bool help = false;
+};
+
+inline std::string help_text()
+{
+  typedef CGAL::Orient_by_contraction_visibility::Defaults D;
+  std::string text =
+R"(Usage: orient_points INPUT -o OUTPUT [options]
+
+Orients the normals of the point set INPUT (.xyz, .pwn, .ply, .off, with or
+without normals) by global contraction and visibility voting (or by CGAL's
+minimum spanning tree) and writes the points, in INPUT's order, with unit
+normals to OUTPUT. INPUT's own normals are used with --normals input only.
+The reconstruction and the picture use the oriented points only.
+
+Output:
+  -o, --output FILE          .ply (binary unless --ascii), .xyz or .pwn
+                             ("x y z nx ny nz" per line)
+  --ascii                    write PLY files as text
+  --confidence               add each point's visibility vote to the PLY
+                             OUTPUT as the int property "confidence"
+  --drop-unoriented          leave out the points whose normal could not be
+                             oriented; by default they are kept in place with
+                             the normal 0 0 0 (stderr says how many)
+  --reconstruct MESH         Poisson surface reconstruction of the oriented
+                             points to MESH (.off, .ply or .obj)
+  --render PICTURE.png       splat the oriented points: front-facing points
+                             lit in orange, back-facing ones (normal pointing
+                             away from the eye) in black
+  --size WxH                 picture size in pixels (default 800x800)
+  --view X,Y,Z               direction from the points to the eye
+                             (default: automatic, a three-quarter view of the
+                             widest side)
+  --up X,Y,Z                 world direction shown upwards (default 0,1,0)
+  --quiet                    nothing on stderr but an error; otherwise a
+                             progress bar (on a terminal, for stages that
+                             take more than half a second) and, at the end,
+                             one summary line per stage with its time
+
+Unoriented normals:
+  --normals jet|pca|input    jet fitting (default), PCA, or the normals of
+                             INPUT (an error when INPUT has none)
+  --normal-neighbors K       neighbours for jet and PCA (default 18)
+
+Orientation:
+  --method NAME              contraction-visibility (default): the paper's
+                             method, CGAL::orient_by_contraction_visibility();
+                             mst: CGAL::mst_orient_normals();
+                             none: keep the normals as they are (to render or
+                             reconstruct an oriented file)
+  contraction-visibility, in the frame where the points' bounding box is
+  centred at the origin with a diagonal of 1.6:
+  --neighbors K              nearest neighbours, of which the K/2 closest in
+                             the tangent-favoured distance are kept
+                             (default @K@, at least 2)
+  --viewpoints N             6 (cube face centres), 14 (face centres and
+                             corners: default) or 26 (and edge midpoints) on
+                             the cube [-1,1]^3
+  --viewpoints-file FILE     viewpoints, one "x y z" per line
+  --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
+                             (default @G@; G > 0)
+  --attraction-weight W      W_H of the contraction (default @WH@; W > 0)
+  --contraction-weight W     W_L of the contraction (default @WL@, E the
+                             mean neighbourhood extent; W > 0)
+  mst:
+  --mst-neighbors K          neighbours of the Riemannian graph (default 18,
+                             at least 2)
+
+  -h, --help                 this text
+
+On failure: exit status 1, one line on stderr, and no OUTPUT, MESH or
+PICTURE file created or overwritten.
+)";
+  auto fill = [&text](const std::string& key, const std::string& value) {
+    const std::size_t at = text.find(key);
+    if(at != std::string::npos)
+      text.replace(at, key.size(), value);
+  };
+  auto number = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  fill("@K@", std::to_string(D::number_of_neighbors));
+  fill("@G@", number(D::hpr_radius_exponent));
+  fill("@WH@", number(D::attraction_weight));
+  fill("@WL@", "1/(" + number(1. / D::contraction_factor) + "E)");
+  return text;
+}
+
+namespace internal {
+
+inline std::string lower_extension(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of("/\\");
+  const std::size_t dot = path.find_last_of('.');
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return std::string();
+  std::string e = path.substr(dot + 1);
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+inline double parse_double(const std::string& option, const std::string& text)
+{
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if(text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v))
+    throw Error(option + " expects a number, not '" + text + "'");
+  return v;
+}
+
+inline std::size_t parse_count(const std::string& option, const std::string& text, std::size_t min,
+                               std::size_t max = 1000000)
+{
+  const bool digits = !text.empty() &&
+    std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  if(!digits)
+    throw Error(option + " expects a whole number, not '" + text + "'");
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if(errno == ERANGE || v < min || v > max)
+    throw Error(option + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
+                ", not " + text);
+  return std::size_t(v);
+}
+
+inline std::array<double, 3> parse_direction(const std::string& option, const std::string& text)
+{
+  std::array<double, 3> d;
+  std::size_t start = 0;
+  for(int i = 0; i < 3; ++i)
+  {
+    const std::size_t comma = text.find(',', start);
+    if((i < 2) == (comma == std::string::npos))
+      throw Error(option + " expects X,Y,Z, not '" + text + "'");
+    d[i] = parse_double(option, text.substr(start, i < 2 ? comma - start : std::string::npos));
+    start = comma + 1;
+  }
+  if(d[0] == 0. && d[1] == 0. && d[2] == 0.)
+    throw Error(option + " must not be the zero vector");
+  return d;
+}
+
+} // namespace internal
+
+/// Parses argv; throws Error with a one-line message.
+inline Options parse_options(int argc, char** argv)
+{
+  using namespace internal;
+  Options o;
+  bool given_viewpoints = false, given_neighbors = false, given_mst_neighbors = false;
+  bool given_size = false, given_view = false, given_up = false, given_ascii = false;
+  bool given_normal_neighbors = false, given_weights = false;
+  std::vector<std::string> positional;
+
+  for(int i = 1; i < argc; ++i)
+  {
+    std::string arg = argv[i];
+    if(arg == "-h" || arg == "--help")
+    {
+      o.help = true;
+      return o;
+    }
+    if(arg.size() < 2 || arg[0] != '-')
+    {
+      positional.push_back(arg);
+      continue;
+    }
+    if(arg == "--")
+    {
+      for(++i; i < argc; ++i)
+        positional.push_back(argv[i]);
+      break;
+    }
+    // --name=value or --name value
+    std::string name = arg, value;
+    bool inline_value = false;
+    const std::size_t eq = arg.find('=');
+    if(arg.compare(0, 2, "--") == 0 && eq != std::string::npos)
+    {
+      name = arg.substr(0, eq);
+      value = arg.substr(eq + 1);
+      inline_value = true;
+    }
+    auto flag = [&]() {
+      if(inline_value)
+        throw Error(name + " takes no value");
+    };
+    auto next = [&]() -> std::string {
+      if(inline_value)
+        return value;
+      if(i + 1 >= argc)
+        throw Error(name + " needs a value");
+      return argv[++i];
+    };
+
+    if(name == "-o" || name == "--output")
+      o.output = next();
+    else if(name == "--normals")
+    {
+      const std::string v = next();
+      if(v == "jet") o.normals = Normals::jet;
+      else if(v == "pca") o.normals = Normals::pca;
+      else if(v == "input") o.normals = Normals::input;
+      else throw Error("--normals must be jet, pca or input, not '" + v + "'");
+    }
+    else if(name == "--normal-neighbors")
+    {
+      o.normal_neighbors = parse_count(name, next(), 1);
+      given_normal_neighbors = true;
+    }
+    else if(name == "--method")
+    {
+      const std::string v = next();
+      if(v == "contraction-visibility") o.method = Method::contraction_visibility;
+      else if(v == "mst") o.method = Method::mst;
+      else if(v == "none") o.method = Method::none;
+      else throw Error("--method must be contraction-visibility, mst or none, not '" + v + "'");
+    }
+    else if(name == "--neighbors")
+    {
+      o.neighbors = parse_count(name, next(), 2);
+      given_neighbors = true;
+    }
+    else if(name == "--viewpoints")
+    {
+      const std::string v = next();
+      o.viewpoint_count = parse_count(name, v, 1);
+      if(o.viewpoint_count != 6 && o.viewpoint_count != 14 && o.viewpoint_count != 26)
+        throw Error("--viewpoints must be 6, 14 or 26, not " + v + " (or use --viewpoints-file)");
+      given_viewpoints = true;
+    }
+    else if(name == "--viewpoints-file")
+      o.viewpoints_file = next();
+    else if(name == "--hpr-exponent")
+    {
+      const double g = parse_double(name, next());
+      if(!(g > 0.))
+        throw Error("--hpr-exponent must be positive (R = max|q| * 10^G must exceed max|q|)");
+      o.hpr_exponent = g;
+      given_weights = true;
+    }
+    else if(name == "--attraction-weight")
+    {
+      const double w = parse_double(name, next());
+      if(!(w > 0.))
+        throw Error("--attraction-weight must be positive");
+      o.attraction_weight = w;
+      given_weights = true;
+    }
+    else if(name == "--contraction-weight")
+    {
+      const double w = parse_double(name, next());
+      if(!(w > 0.))
+        throw Error("--contraction-weight must be positive");
+      o.contraction_weight = w;
+    }
+    else if(name == "--mst-neighbors")
+    {
+      o.mst_neighbors = parse_count(name, next(), 2);
+      given_mst_neighbors = true;
+    }
+    else if(name == "--ascii") { flag(); o.ascii = true; given_ascii = true; }
+    else if(name == "--confidence") { flag(); o.confidence = true; }
+    else if(name == "--drop-unoriented") { flag(); o.drop_unoriented = true; }
+    else if(name == "--quiet" || name == "-q") { flag(); o.quiet = true; }
+    else if(name == "--reconstruct")
+      o.reconstruct = next();
+    else if(name == "--render")
+      o.render = next();
+    else if(name == "--size")
+    {
+      const std::string v = next();
+      const std::size_t x = v.find_first_of("xX");
+      if(x == std::string::npos)
+        throw Error("--size expects WxH, not '" + v + "'");
+      o.width = int(parse_count("--size", v.substr(0, x), 1, 16384));
+      o.height = int(parse_count("--size", v.substr(x + 1), 1, 16384));
+      given_size = true;
+    }
+    else if(name == "--view")
+    {
+      o.view = parse_direction(name, next());
+      given_view = true;
+    }
+    else if(name == "--up")
+    {
+      o.up = parse_direction(name, next());
+      given_up = true;
+    }
+    else
+      throw Error("unknown option '" + arg + "' (see --help)");
+  }
+
+  if(positional.empty())
+    throw Error("missing INPUT (usage: orient_points INPUT -o OUTPUT [options], see --help)");
+  if(positional.size() > 1)
+    throw Error("one INPUT expected, got '" + positional[0] + "' and '" + positional[1] + "'");
+  o.input = positional[0];
+  if(o.output.empty())
+    throw Error("missing -o OUTPUT (.ply, .xyz or .pwn)");
+
+  const std::string out_ext = lower_extension(o.output);
+  if(out_ext != "ply" && out_ext != "xyz" && out_ext != "pwn")
+    throw Error("OUTPUT '" + o.output + "' must end in .ply, .xyz or .pwn");
+  if(o.confidence && out_ext != "ply")
+    throw Error("--confidence needs a .ply OUTPUT");
+  if(given_ascii && out_ext != "ply" && lower_extension(o.reconstruct) != "ply")
+    throw Error("--ascii applies to .ply files only");
+
+  if(!o.reconstruct.empty())
+  {
+    const std::string e = lower_extension(o.reconstruct);
+    if(e != "off" && e != "ply" && e != "obj")
+      throw Error("MESH '" + o.reconstruct + "' must end in .off, .ply or .obj");
+  }
+  if(!o.render.empty())
+  {
+    if(lower_extension(o.render) != "png")
+      throw Error("PICTURE '" + o.render + "' must end in .png");
+    if(std::size_t(o.width) * std::size_t(o.height) > 64u * 1024u * 1024u)
+      throw Error("--size is too large (at most 64 megapixels)");
+  }
+  else if(given_size || given_view || given_up)
+    throw Error("--size, --view and --up need --render");
+
+  if(o.normals == Normals::input && given_normal_neighbors)
+    throw Error("--normal-neighbors does not apply to --normals input");
+  if(o.normals == Normals::jet && o.normal_neighbors < 6)
+    throw Error("--normal-neighbors must be at least 6 for jet fitting (a quadric has 6 coefficients)");
+  if(o.normals == Normals::pca && o.normal_neighbors < 3)
+    throw Error("--normal-neighbors must be at least 3 for PCA (a plane needs 3 points)");
+
+  if(given_viewpoints && !o.viewpoints_file.empty())
+    throw Error("give either --viewpoints or --viewpoints-file, not both");
+  const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() ||
+                          given_weights || o.contraction_weight;
+  if(o.method != Method::contraction_visibility)
+  {
+    if(cv_options)
+      throw Error("--neighbors, --viewpoints(-file), --hpr-exponent and the weights apply to "
+                  "--method contraction-visibility only");
+    if(o.confidence)
+      throw Error("--confidence needs --method contraction-visibility (the votes come from it)");
+  }
+  if(o.method != Method::mst && given_mst_neighbors)
+    throw Error("--mst-neighbors applies to --method mst only");
+  return o;
+}
+
+} // namespace orient_points
+
+#endif // ORIENT_POINTS_OPTIONS_H

@@ -1,0 +1,526 @@
+# ctest cases of the orient_points example: they run the built tool on a
+# sampled sphere (written by test/tool/make_sphere.cpp) and compare what it
+# wrote with what it was given (test/tool/check_outputs.cpp).
+#
+# Included from test/CMakeLists.txt:
+#   include(${PROJECT_SOURCE_DIR}/examples/orient_points_tests.cmake)
+# registers the cases. The same file run as `cmake -DCASE=... -P` runs one
+# case (see the script part below).
+
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  find_package(PNG REQUIRED)
+  add_executable(orient_points_make_sphere ${CMAKE_CURRENT_LIST_DIR}/../test/tool/make_sphere.cpp)
+  target_link_libraries(orient_points_make_sphere PRIVATE CGAL::CGAL)
+  add_executable(orient_points_check ${CMAKE_CURRENT_LIST_DIR}/../test/tool/check_outputs.cpp)
+  target_link_libraries(orient_points_check PRIVATE CGAL::CGAL PNG::PNG)
+
+  set(_orient_points_cases
+    # Each output format keeps the points, their order and unit normals.
+    format_ply_binary format_ply_ascii format_xyz format_pwn
+    # Each input format.
+    input_ply input_off input_pwn
+    # Normals and methods.
+    normals_pca normals_input normals_input_drop non_finite_points method_mst method_none
+    # The orienter's parameters.
+    confidence viewpoints_6 viewpoints_26 viewpoints_file weights
+    # Poisson and picture.
+    reconstruct_off reconstruct_ply reconstruct_obj render render_back_facing
+    # stderr.
+    summary quiet help
+    # Errors: exit status 1, one line on stderr, nothing written.
+    error_no_arguments error_missing_input error_input_is_folder error_empty_input error_garbage_xyz
+    error_garbage_ply error_truncated_ply error_input_extension error_unknown_option error_missing_output
+    error_output_extension error_output_folder_missing error_two_inputs error_missing_value
+    error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
+    error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
+    error_contraction_text error_hpr_nan error_hpr_negative error_viewpoints_7 error_viewpoints_both
+    error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
+    error_normals_input_without_normals error_normals_unknown error_method_unknown error_mst_option_with_cv
+    error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
+    error_mesh_extension error_picture_extension error_confidence_xyz error_confidence_mst error_same_target
+    error_too_few_points_for_jet error_too_few_points_to_reconstruct error_points_all_equal
+    error_points_on_a_line error_coplanar_reconstruct)
+
+  foreach(_case IN LISTS _orient_points_cases)
+    add_test(NAME orient_points.${_case}
+      COMMAND ${CMAKE_COMMAND}
+        -DCASE=${_case}
+        -DTOOL=$<TARGET_FILE:orient_points>
+        -DMAKE_SPHERE=$<TARGET_FILE:orient_points_make_sphere>
+        -DCHECK=$<TARGET_FILE:orient_points_check>
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/orient_points_tests/${_case}
+        -P ${CMAKE_CURRENT_LIST_FILE})
+    set_tests_properties(orient_points.${_case} PROPERTIES TIMEOUT 300 LABELS orient_points)
+  endforeach()
+  return()
+endif()
+
+# ---------------------------------------------------------------------------
+# Script mode: one case. CASE, TOOL, MAKE_SPHERE, CHECK and WORK are given.
+
+cmake_minimum_required(VERSION 3.16)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+# Runs a program, fails the case when its exit status is not 0.
+function(run_ok)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "failed (${rc}): ${ARGN}\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  message(STATUS "${out}")
+endfunction()
+
+# Makes a test sphere: sphere(FILE COUNT [make_sphere options]).
+function(sphere file count)
+  run_ok("${MAKE_SPHERE}" "${WORK}/${file}" ${count} ${ARGN})
+endfunction()
+
+# Runs the tool with ARGN; sets rc, out, err in the caller.
+macro(run_tool)
+  execute_process(COMMAND "${TOOL}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "orient_points ${ARGN}\nexit status: ${rc}\nstderr:\n${err}")
+endmacro()
+
+# The tool must succeed; then CHECK is run with the given arguments.
+function(tool_then_check)
+  cmake_parse_arguments(T "" "" "TOOL_ARGS;CHECK_ARGS" ${ARGN})
+  run_tool(${T_TOOL_ARGS})
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "orient_points failed with status ${rc}: ${err}")
+  endif()
+  if(T_CHECK_ARGS)
+    run_ok("${CHECK}" ${T_CHECK_ARGS})
+  endif()
+  set(err "${err}" PARENT_SCOPE)
+  set(out "${out}" PARENT_SCOPE)
+endfunction()
+
+function(expect_file_starts_with file text)
+  file(READ "${file}" head LIMIT 200)
+  string(FIND "${head}" "${text}" at)
+  if(NOT at EQUAL 0)
+    message(FATAL_ERROR "${file} does not start with '${text}':\n${head}")
+  endif()
+endfunction()
+
+function(expect_no_temporaries)
+  file(GLOB leftovers "${WORK}/.*.tmp-*")
+  if(leftovers)
+    message(FATAL_ERROR "temporary files left behind: ${leftovers}")
+  endif()
+endfunction()
+
+set(sentinel "not written by orient_points\n")
+set(OUT "${WORK}/out.ply")
+set(MESH "${WORK}/mesh.off")
+set(PIC "${WORK}/picture.png")
+
+# ---- cases that must succeed ----------------------------------------------
+if(CASE MATCHES "^format_")
+  sphere(sphere.xyz 1500)
+  string(REGEX REPLACE "^format_" "" format "${CASE}")
+  set(ascii)
+  if(format STREQUAL "ply_ascii")
+    set(ascii --ascii)
+  endif()
+  string(REGEX REPLACE "_.*" "" ext "${format}")
+  set(target "${WORK}/out.${ext}")
+  file(WRITE "${target}" "${sentinel}") # an existing target is replaced
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${target}" ${ascii}
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${target}")
+  if(format STREQUAL "ply_binary")
+    expect_file_starts_with("${target}" "ply\nformat binary_little_endian 1.0\n")
+  elseif(format STREQUAL "ply_ascii")
+    expect_file_starts_with("${target}" "ply\nformat ascii 1.0\n")
+  else()
+    file(STRINGS "${target}" lines)
+    list(LENGTH lines count)
+    list(GET lines 0 first)
+    string(REGEX MATCHALL "[^ ]+" fields "${first}")
+    list(LENGTH fields field_count)
+    if(NOT count EQUAL 1500 OR NOT field_count EQUAL 6)
+      message(FATAL_ERROR "${target}: ${count} lines (expected 1500), first '${first}' (expected x y z nx ny nz)")
+    endif()
+  endif()
+  expect_no_temporaries()
+
+elseif(CASE MATCHES "^input_")
+  string(REGEX REPLACE "^input_" "" ext "${CASE}")
+  set(options)
+  if(ext STREQUAL "pwn")
+    set(options --normals random)
+  endif()
+  sphere(sphere.${ext} 1500 ${options})
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.${ext}" -o "${WORK}/out.xyz"
+                  CHECK_ARGS points "${WORK}/sphere.${ext}" "${WORK}/out.xyz")
+
+elseif(CASE STREQUAL "normals_pca")
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals pca --normal-neighbors 12
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+
+elseif(CASE STREQUAL "normals_input" OR CASE STREQUAL "normals_input_drop")
+  # Random signs, and every 37th normal 0 0 0: those stay in place with a
+  # zero normal, or are left out with --drop-unoriented; stderr says so.
+  sphere(sphere.xyz 1500 --normals random --zero-normal-every 37)
+  if(CASE STREQUAL "normals_input")
+    tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --confidence
+                    CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --confidence)
+  else()
+    tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --drop-unoriented
+                    CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --dropped)
+  endif()
+  if(NOT err MATCHES "40 unoriented" OR NOT err MATCHES "40 points could not be oriented")
+    message(FATAL_ERROR "stderr does not report the 40 unoriented points:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "non_finite_points")
+  # Binary PLY with NaN coordinates for every 50th point: written back in
+  # place (NaN coordinates, zero normal), never passed to the orienter.
+  sphere(sphere.ply 1500 --normals random --nan-every 50)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.ply" -o "${OUT}" --normals input --render "${PIC}"
+                  CHECK_ARGS points "${WORK}/sphere.ply" "${OUT}")
+  if(NOT err MATCHES "30 with non-finite coordinates" OR NOT err MATCHES "30 unoriented")
+    message(FATAL_ERROR "stderr does not report the 30 non-finite points:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "method_mst")
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --method mst --mst-neighbors 12
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+  if(NOT err MATCHES "mst, 12 neighbours")
+    message(FATAL_ERROR "stderr does not name the method:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "method_none")
+  # Inward normals kept as they are: the check fails unless all point inwards.
+  sphere(sphere.xyz 1500 --normals inward)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --method none
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --inward --min-outward 1)
+
+elseif(CASE STREQUAL "confidence")
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --confidence
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --confidence)
+  file(READ "${OUT}" head LIMIT 400)
+  if(NOT head MATCHES "property int confidence\n")
+    message(FATAL_ERROR "no 'property int confidence' in the PLY header:\n${head}")
+  endif()
+
+elseif(CASE STREQUAL "viewpoints_6" OR CASE STREQUAL "viewpoints_26")
+  string(REGEX REPLACE "^viewpoints_" "" count "${CASE}")
+  sphere(sphere.xyz 1500)
+  # Fewer viewpoints see fewer points: 6 give a vote to about a third.
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --viewpoints ${count} --confidence
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --confidence --min-voted 0.2)
+  if(NOT err MATCHES "${count} viewpoints")
+    message(FATAL_ERROR "stderr does not report ${count} viewpoints:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "viewpoints_file")
+  sphere(sphere.xyz 1500)
+  file(WRITE "${WORK}/views.xyz" "# the 8 cube corners\n1 1 1\n1 1 -1\n1 -1 1\n1 -1 -1\n\n-1 1 1\n-1 1 -1\n-1 -1 1\n-1 -1 -1\n")
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --viewpoints-file "${WORK}/views.xyz"
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+  if(NOT err MATCHES "8 viewpoints")
+    message(FATAL_ERROR "stderr does not report 8 viewpoints:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "weights")
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --neighbors 12 --attraction-weight 3
+                            --contraction-weight 0.5 --hpr-exponent 2
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --min-outward 0.95)
+
+elseif(CASE MATCHES "^reconstruct_")
+  string(REGEX REPLACE "^reconstruct_" "" ext "${CASE}")
+  sphere(sphere.xyz 3000)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --reconstruct "${WORK}/mesh.${ext}"
+                  CHECK_ARGS mesh "${WORK}/mesh.${ext}" --min-faces 200)
+  expect_no_temporaries()
+
+elseif(CASE STREQUAL "render")
+  sphere(sphere.xyz 3000)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --render "${PIC}" --size 320x240
+                  CHECK_ARGS png "${PIC}" 320 240 --min-front 0.95 --max-back 0.03)
+  run_ok("${CHECK}" png "${PIC}" 320 240 --min-front 0.95 --max-back 0.03)
+  # From below, and a second size: still all front-facing.
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --render "${PIC}" --size 100x150 --view 0,-1,0.2
+                  CHECK_ARGS png "${PIC}" 100 150 --min-front 0.95 --max-back 0.03)
+
+elseif(CASE STREQUAL "render_back_facing")
+  # Inward normals kept (--method none) must show black.
+  sphere(sphere.xyz 3000 --normals inward)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --method none --render "${PIC}"
+                            --size 200x200
+                  CHECK_ARGS png "${PIC}" 200 200 --min-back 0.9 --max-front 0.05)
+
+elseif(CASE STREQUAL "summary")
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --reconstruct "${MESH}" --render "${PIC}")
+  foreach(stage read normals orient write reconstruct render)
+    if(NOT err MATCHES "(^|\n)${stage} +[0-9]+\\.[0-9][0-9] s ")
+      message(FATAL_ERROR "no summary line with a time for the stage '${stage}':\n${err}")
+    endif()
+  endforeach()
+  if(NOT err MATCHES "1500 oriented, 0 unoriented")
+    message(FATAL_ERROR "no count of unoriented points:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "quiet")
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --quiet --render "${PIC}"
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+  if(NOT err STREQUAL "" OR NOT out STREQUAL "")
+    message(FATAL_ERROR "--quiet printed something:\nstdout: ${out}\nstderr: ${err}")
+  endif()
+
+elseif(CASE STREQUAL "help")
+  run_tool(--help)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "--help exited with ${rc}")
+  endif()
+  foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --render --size --view --up --quiet
+                 --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file
+                 --hpr-exponent --attraction-weight --contraction-weight --mst-neighbors --help)
+    string(FIND "${out}" "  ${option} " at)
+    if(at EQUAL -1)
+      string(FIND "${out}" " ${option}," at)
+    endif()
+    if(at EQUAL -1)
+      string(FIND "${out}" ", ${option} " at)
+    endif()
+    if(at EQUAL -1)
+      message(FATAL_ERROR "--help does not list ${option}:\n${out}")
+    endif()
+  endforeach()
+  if(NOT out MATCHES "default 10" OR NOT out MATCHES "default 18")
+    message(FATAL_ERROR "--help does not give the defaults:\n${out}")
+  endif()
+
+# ---- cases that must fail -------------------------------------------------
+elseif(CASE MATCHES "^error_")
+  sphere(sphere.xyz 1500)
+  set(IN "${WORK}/sphere.xyz")
+  set(targets -o "${OUT}" --reconstruct "${MESH}" --render "${PIC}")
+  set(expect "")
+  set(name "${CASE}")
+  string(REGEX REPLACE "^error_" "" name "${name}")
+  if(name STREQUAL "no_arguments")
+    set(args)
+    set(expect "missing INPUT")
+  elseif(name STREQUAL "missing_input")
+    set(args "${WORK}/nothing.xyz" ${targets})
+    set(expect "No such file")
+  elseif(name STREQUAL "input_is_folder")
+    set(args "${WORK}" ${targets})
+    set(expect "folder")
+  elseif(name STREQUAL "empty_input")
+    file(WRITE "${WORK}/empty.xyz" "")
+    set(args "${WORK}/empty.xyz" ${targets})
+    set(expect "no point")
+  elseif(name STREQUAL "garbage_xyz")
+    file(WRITE "${WORK}/garbage.xyz" "hello world\nthis is no point set\n")
+    set(args "${WORK}/garbage.xyz" ${targets})
+    set(expect "cannot read INPUT")
+  elseif(name STREQUAL "garbage_ply")
+    file(WRITE "${WORK}/garbage.ply" "ply\nformat nonsense 7\nelement vertex 3\nend_header\n%%&&!!")
+    set(args "${WORK}/garbage.ply" ${targets})
+    set(expect "cannot read INPUT")
+  elseif(name STREQUAL "truncated_ply")
+    sphere(whole.ply 1500 --normals outward --ascii)
+    file(READ "${WORK}/whole.ply" whole)
+    string(LENGTH "${whole}" length)
+    math(EXPR half "${length} / 2")
+    string(SUBSTRING "${whole}" 0 ${half} cut)
+    file(WRITE "${WORK}/cut.ply" "${cut}")
+    set(args "${WORK}/cut.ply" ${targets})
+    set(expect "cannot read INPUT")
+  elseif(name STREQUAL "input_extension")
+    file(COPY "${IN}" DESTINATION "${WORK}/copy")
+    file(RENAME "${WORK}/copy/sphere.xyz" "${WORK}/sphere.txt")
+    set(args "${WORK}/sphere.txt" ${targets})
+    set(expect "must end in .xyz, .pwn, .ply or .off")
+  elseif(name STREQUAL "unknown_option")
+    set(args "${IN}" ${targets} --frobnicate)
+    set(expect "unknown option '--frobnicate'")
+  elseif(name STREQUAL "missing_output")
+    set(args "${IN}" --reconstruct "${MESH}")
+    set(expect "missing -o OUTPUT")
+  elseif(name STREQUAL "output_extension")
+    set(args "${IN}" -o "${WORK}/out.txt" --render "${PIC}")
+    set(expect "must end in .ply, .xyz or .pwn")
+  elseif(name STREQUAL "output_folder_missing")
+    set(args "${IN}" -o "${WORK}/no/such/folder/out.ply" --render "${PIC}")
+    set(expect "cannot write OUTPUT")
+  elseif(name STREQUAL "two_inputs")
+    set(args "${IN}" "${IN}" ${targets})
+    set(expect "one INPUT expected")
+  elseif(name STREQUAL "missing_value")
+    set(args "${IN}" ${targets} --neighbors)
+    set(expect "--neighbors needs a value")
+  elseif(name STREQUAL "neighbors_zero")
+    set(args "${IN}" ${targets} --neighbors 0)
+    set(expect "--neighbors must be between 2")
+  elseif(name STREQUAL "neighbors_one")
+    set(args "${IN}" ${targets} --neighbors=1)
+    set(expect "--neighbors must be between 2")
+  elseif(name STREQUAL "neighbors_text")
+    set(args "${IN}" ${targets} --neighbors ten)
+    set(expect "--neighbors expects a whole number")
+  elseif(name STREQUAL "neighbors_negative")
+    set(args "${IN}" ${targets} --neighbors -3)
+    set(expect "--neighbors expects a whole number")
+  elseif(name STREQUAL "normal_neighbors_small")
+    set(args "${IN}" ${targets} --normal-neighbors 4)
+    set(expect "at least 6 for jet")
+  elseif(name STREQUAL "attraction_negative")
+    set(args "${IN}" ${targets} --attraction-weight -2)
+    set(expect "--attraction-weight must be positive")
+  elseif(name STREQUAL "attraction_zero")
+    set(args "${IN}" ${targets} --attraction-weight 0)
+    set(expect "--attraction-weight must be positive")
+  elseif(name STREQUAL "contraction_negative")
+    set(args "${IN}" ${targets} --contraction-weight -0.5)
+    set(expect "--contraction-weight must be positive")
+  elseif(name STREQUAL "contraction_text")
+    set(args "${IN}" ${targets} --contraction-weight 0.5x)
+    set(expect "--contraction-weight expects a number")
+  elseif(name STREQUAL "hpr_nan")
+    set(args "${IN}" ${targets} --hpr-exponent nan)
+    set(expect "--hpr-exponent expects a number")
+  elseif(name STREQUAL "hpr_negative")
+    set(args "${IN}" ${targets} --hpr-exponent -1)
+    set(expect "--hpr-exponent must be positive")
+  elseif(name STREQUAL "viewpoints_7")
+    set(args "${IN}" ${targets} --viewpoints 7)
+    set(expect "--viewpoints must be 6, 14 or 26")
+  elseif(name STREQUAL "viewpoints_both")
+    file(WRITE "${WORK}/views.xyz" "1 1 1\n")
+    set(args "${IN}" ${targets} --viewpoints 6 --viewpoints-file "${WORK}/views.xyz")
+    set(expect "not both")
+  elseif(name STREQUAL "viewpoints_file_missing")
+    set(args "${IN}" ${targets} --viewpoints-file "${WORK}/nothing.xyz")
+    set(expect "cannot read --viewpoints-file")
+  elseif(name STREQUAL "viewpoints_file_garbage")
+    file(WRITE "${WORK}/views.xyz" "1 1 1\n1 one 1\n")
+    set(args "${IN}" ${targets} --viewpoints-file "${WORK}/views.xyz")
+    set(expect "line 2")
+  elseif(name STREQUAL "viewpoints_file_empty")
+    file(WRITE "${WORK}/views.xyz" "# nothing\n\n")
+    set(args "${IN}" ${targets} --viewpoints-file "${WORK}/views.xyz")
+    set(expect "holds no viewpoint")
+  elseif(name STREQUAL "normals_input_without_normals")
+    set(args "${IN}" ${targets} --normals input)
+    set(expect "has no normals")
+  elseif(name STREQUAL "normals_unknown")
+    set(args "${IN}" ${targets} --normals magic)
+    set(expect "--normals must be jet, pca or input")
+  elseif(name STREQUAL "method_unknown")
+    set(args "${IN}" ${targets} --method magic)
+    set(expect "--method must be")
+  elseif(name STREQUAL "mst_option_with_cv")
+    set(args "${IN}" ${targets} --mst-neighbors 12)
+    set(expect "--mst-neighbors applies to --method mst only")
+  elseif(name STREQUAL "cv_option_with_mst")
+    set(args "${IN}" ${targets} --method mst --viewpoints 6)
+    set(expect "apply to --method contraction-visibility only")
+  elseif(name STREQUAL "size_zero")
+    set(args "${IN}" ${targets} --size 0x100)
+    set(expect "--size must be between 1")
+  elseif(name STREQUAL "size_text")
+    set(args "${IN}" ${targets} --size big)
+    set(expect "--size expects WxH")
+  elseif(name STREQUAL "view_zero")
+    set(args "${IN}" ${targets} --view 0,0,0)
+    set(expect "--view must not be the zero vector")
+  elseif(name STREQUAL "size_without_render")
+    set(args "${IN}" -o "${OUT}" --size 100x100)
+    set(expect "need --render")
+  elseif(name STREQUAL "mesh_extension")
+    set(args "${IN}" -o "${OUT}" --reconstruct "${WORK}/mesh.stl" --render "${PIC}")
+    set(expect "must end in .off, .ply or .obj")
+  elseif(name STREQUAL "picture_extension")
+    set(args "${IN}" -o "${OUT}" --reconstruct "${MESH}" --render "${WORK}/picture.jpg")
+    set(expect "must end in .png")
+  elseif(name STREQUAL "confidence_xyz")
+    set(args "${IN}" -o "${WORK}/out.xyz" --confidence --render "${PIC}")
+    set(expect "--confidence needs a .ply OUTPUT")
+  elseif(name STREQUAL "confidence_mst")
+    set(args "${IN}" ${targets} --method mst --confidence)
+    set(expect "--confidence needs --method contraction-visibility")
+  elseif(name STREQUAL "same_target")
+    set(args "${IN}" -o "${OUT}" --reconstruct "${OUT}" --render "${PIC}")
+    set(expect "is also the OUTPUT")
+  elseif(name STREQUAL "too_few_points_for_jet")
+    file(WRITE "${WORK}/few.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n")
+    set(args "${WORK}/few.xyz" ${targets})
+    set(expect "jet fitting needs 6")
+  elseif(name STREQUAL "too_few_points_to_reconstruct")
+    # Fails after OUTPUT was written to its temporary: that must go too.
+    file(WRITE "${WORK}/few.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n1 0 1\n0 1 1\n1 1 0\n")
+    set(args "${WORK}/few.xyz" ${targets} --normals pca --normal-neighbors 4)
+    set(expect "too few oriented points")
+  elseif(name STREQUAL "points_all_equal")
+    string(REPEAT "1 2 3\n" 100 same)
+    file(WRITE "${WORK}/same.xyz" "${same}")
+    set(args "${WORK}/same.xyz" ${targets})
+    set(expect "are all equal")
+  elseif(name STREQUAL "points_on_a_line")
+    set(line "")
+    foreach(i RANGE 1 100)
+      string(APPEND line "${i} 0 0\n")
+    endforeach()
+    file(WRITE "${WORK}/line.xyz" "${line}")
+    set(args "${WORK}/line.xyz" ${targets})
+    set(expect "are on a line")
+  elseif(name STREQUAL "coplanar_reconstruct")
+    set(plane "")
+    foreach(i RANGE 1 12)
+      foreach(j RANGE 1 12)
+        string(APPEND plane "${i} ${j} 0\n")
+      endforeach()
+    endforeach()
+    file(WRITE "${WORK}/plane.xyz" "${plane}")
+    set(args "${WORK}/plane.xyz" ${targets})
+    set(expect "coplanar")
+  else()
+    message(FATAL_ERROR "unknown case ${CASE}")
+  endif()
+
+  file(WRITE "${OUT}" "${sentinel}")
+  run_tool(${args})
+  if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
+    message(FATAL_ERROR "expected a non-zero exit status, got '${rc}'")
+  endif()
+  # Exactly one line on stderr, which says what was wrong; nothing on stdout.
+  string(REGEX REPLACE "\n$" "" line "${err}")
+  if(line STREQUAL "" OR line MATCHES "\n" OR NOT err MATCHES "\n$")
+    message(FATAL_ERROR "expected exactly one line on stderr, got:\n'${err}'")
+  endif()
+  if(NOT line MATCHES "^orient_points: error")
+    message(FATAL_ERROR "the line does not start with 'orient_points: error': ${line}")
+  endif()
+  string(FIND "${line}" "${expect}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the line does not say '${expect}': ${line}")
+  endif()
+  if(NOT out STREQUAL "")
+    message(FATAL_ERROR "unexpected stdout: ${out}")
+  endif()
+  # Nothing created nor overwritten.
+  file(READ "${OUT}" content)
+  if(NOT content STREQUAL sentinel)
+    message(FATAL_ERROR "${OUT} was overwritten")
+  endif()
+  foreach(f "${MESH}" "${PIC}" "${WORK}/out.txt" "${WORK}/out.xyz" "${WORK}/mesh.stl" "${WORK}/picture.jpg")
+    if(EXISTS "${f}")
+      message(FATAL_ERROR "${f} was created")
+    endif()
+  endforeach()
+  expect_no_temporaries()
+
+else()
+  message(FATAL_ERROR "unknown case ${CASE}")
+endif()

@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests of the orienter: each stage on its own, end to end, bad input.
+foreach(name test_stages test_end_to_end test_bad_input)
+  add_executable(${name} ${name}.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE CGAL_DATA_DIR="${CGAL_DATA_DIR}")
+  target_link_libraries(${name} PRIVATE CGAL::Orient_by_contraction_visibility GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# The test and benchmark support itself.
+add_executable(test_ground_truth test_ground_truth.cpp)
+target_include_directories(test_ground_truth PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(test_ground_truth PRIVATE CGAL_DATA_DIR="${CGAL_DATA_DIR}")
+target_link_libraries(test_ground_truth PRIVATE CGAL::Orient_by_contraction_visibility)
+add_test(NAME test_ground_truth COMMAND test_ground_truth)
+
+# The command-line tool orient_points, run on small files.
+include(${PROJECT_SOURCE_DIR}/examples/orient_points_tests.cmake)

@@ -1,0 +1,208 @@
+// Bad input gets the documented outcome: nothing lost, no exception from bad
+// data, unit normals out, unorientable points packed at the end in order.
+
+#include "orienters.h"
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+using ground_truth::Point_3;
+using ground_truth::Vector_3;
+using orienters::Indexed_point;
+
+namespace {
+
+const double not_a_number = std::numeric_limits<double>::quiet_NaN();
+const double infinity = std::numeric_limits<double>::infinity();
+
+std::vector<orienters::Indexed_point>::iterator orient(std::vector<Indexed_point>& data)
+{
+  return CGAL::orient_by_contraction_visibility(
+    data, CGAL::parameters::point_map(orienters::Point_map()).normal_map(orienters::Normal_map()));
+}
+
+bool is_unit(const Vector_3& n) { return std::abs(n.squared_length() - 1.) < 1e-12; }
+
+void expect_unit_normals(std::vector<Indexed_point>::const_iterator first,
+                         std::vector<Indexed_point>::const_iterator last)
+{
+  for (; first != last; ++first)
+    EXPECT_TRUE(is_unit(std::get<1>(*first))) << std::get<1>(*first);
+}
+
+} // namespace
+
+TEST(BadInput, EmptyRangeReturnsEnd)
+{
+  std::vector<Indexed_point> data;
+  EXPECT_EQ(orient(data), data.end());
+}
+
+TEST(BadInput, TinySetsAreOrientedWithUnitNormals)
+{
+  for (std::size_t n = 1; n <= 12; ++n)
+  {
+    const shapes::Sample s = shapes::sphere(n, Point_3(0, 0, 0), 1., unsigned(n));
+    std::vector<Indexed_point> data = orienters::indexed(s.points, s.true_normals);
+    const auto first_unoriented = orient(data);
+    EXPECT_EQ(first_unoriented, data.end()) << n;
+    expect_unit_normals(data.begin(), data.end());
+  }
+}
+
+TEST(BadInput, NonFiniteCoordinatesAndZeroNormalsArePackedAtTheEndUntouched)
+{
+  shapes::Sample s = shapes::sphere(2000, Point_3(0, 0, 0), 1., 1);
+  std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  const std::vector<std::size_t> bad = {3, 100, 101, 1500, 1999};
+  s.points[3] = Point_3(not_a_number, 0, 0);
+  s.points[100] = Point_3(0, infinity, 0);
+  normals[101] = Vector_3(0, 0, 0);
+  normals[1500] = Vector_3(not_a_number, 1, 0);
+  normals[1999] = Vector_3(0, -infinity, 0);
+  std::vector<Indexed_point> data = orienters::indexed(s.points, normals);
+  const auto first_unoriented = orient(data);
+  ASSERT_EQ(std::size_t(data.end() - first_unoriented), bad.size());
+  for (std::size_t b = 0; b < bad.size(); ++b)
+  {
+    const Indexed_point& p = *(first_unoriented + std::ptrdiff_t(b));
+    EXPECT_EQ(std::get<2>(p), bad[b]) << "stable order";
+    const Vector_3& n = std::get<1>(p);
+    const Vector_3& before = normals[bad[b]];
+    for (int a = 0; a < 3; ++a)
+      EXPECT_TRUE(n[a] == before[a] || (std::isnan(n[a]) && std::isnan(before[a]))) << "normal untouched";
+  }
+  // Every other point is oriented, in its input order, outward.
+  std::size_t previous = 0, outward = 0;
+  for (auto it = data.begin(); it != first_unoriented; ++it)
+  {
+    EXPECT_GE(std::get<2>(*it), previous);
+    previous = std::get<2>(*it);
+    outward += std::get<1>(*it) * s.true_normals[std::get<2>(*it)] > 0.;
+  }
+  expect_unit_normals(data.begin(), first_unoriented);
+  EXPECT_GE(double(outward), 0.999 * double(first_unoriented - data.begin()));
+  // The documented idiom removes exactly those points.
+  data.erase(first_unoriented, data.end());
+  EXPECT_EQ(data.size(), s.points.size() - bad.size());
+}
+
+TEST(BadInput, AllUnorientableReturnsBeginAndChangesNothing)
+{
+  std::vector<Indexed_point> data = {Indexed_point(Point_3(0, 0, 0), Vector_3(0, 0, 0), 0),
+                                     Indexed_point(Point_3(not_a_number, 0, 0), Vector_3(0, 0, 1), 1)};
+  const std::vector<Indexed_point> before = data;
+  EXPECT_EQ(orient(data), data.begin());
+  EXPECT_EQ(std::get<2>(data[0]), 0u);
+  EXPECT_EQ(std::get<1>(data[0]), std::get<1>(before[0]));
+}
+
+TEST(BadInput, NonUnitNormalsComeOutUnit)
+{
+  shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 2);
+  std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    normals[i] = normals[i] * (i % 2 ? 1e-200 : 1e200);
+  std::vector<Indexed_point> data = orienters::indexed(s.points, normals);
+  EXPECT_EQ(orient(data), data.end());
+  expect_unit_normals(data.begin(), data.end());
+  EXPECT_GE(ground_truth::outward_share(orienters::in_input_order(data), s.true_normals), 0.999);
+}
+
+TEST(BadInput, ExactDuplicatesGetTheSameOrientationAsTheirTwin)
+{
+  const shapes::Sample one = shapes::sphere(4000, Point_3(0, 0, 0), 1., 3);
+  const shapes::Sample twice = shapes::join(one, one);
+  const std::vector<Vector_3> oriented =
+    orienters::contraction_visibility(twice.points, ground_truth::pca_normals(twice.points, 18));
+  EXPECT_GE(ground_truth::outward_share(oriented, twice.true_normals), 0.999);
+  std::size_t twins_agree = 0;
+  for (std::size_t i = 0; i < one.points.size(); ++i)
+    twins_agree += oriented[i] * oriented[i + one.points.size()] > 0.;
+  EXPECT_GE(double(twins_agree), 0.999 * double(one.points.size()));
+}
+
+TEST(BadInput, AllPointsIdentical)
+{
+  std::vector<Point_3> points(50, Point_3(1, 2, 3));
+  std::vector<Vector_3> normals(50, Vector_3(0, 0, 1));
+  for (std::size_t i = 0; i < normals.size(); i += 3)
+    normals[i] = Vector_3(0, 0, -1);
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
+  EXPECT_EQ(unoriented, 0u);
+  for (const Vector_3& n : oriented)
+    EXPECT_EQ(n, oriented.front());
+}
+
+TEST(BadInput, CollinearPoints)
+{
+  std::vector<Point_3> points;
+  std::vector<Vector_3> normals;
+  for (int i = 0; i < 200; ++i)
+  {
+    points.emplace_back(i, 2 * i, 0);
+    normals.emplace_back(0, 0, i % 2 ? 1 : -1);
+  }
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
+  EXPECT_EQ(unoriented, 0u);
+  for (const Vector_3& n : oriented)
+  {
+    EXPECT_TRUE(is_unit(n));
+    EXPECT_EQ(n, oriented.front()) << "one line, one side";
+  }
+}
+
+TEST(BadInput, FarFromTheOriginGivesTheSameOrientation)
+{
+  const shapes::Sample s = shapes::sphere(5000, Point_3(0, 0, 0), 1., 4);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  const std::vector<Vector_3> at_origin = orienters::contraction_visibility(s.points, normals);
+  for (double offset : {1e4, 1e8})
+  {
+    std::vector<Point_3> moved;
+    for (const Point_3& p : s.points)
+      moved.push_back(p + Vector_3(offset, -offset, offset));
+    const std::vector<Vector_3> far = orienters::contraction_visibility(moved, normals);
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < far.size(); ++i)
+      same += far[i] * at_origin[i] > 0.;
+    EXPECT_EQ(same, far.size()) << offset;
+  }
+}
+
+TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
+{
+  const shapes::Sample s = shapes::sphere(100, Point_3(0, 0, 0), 1., 5);
+  std::vector<Indexed_point> data = orienters::indexed(s.points, s.true_normals);
+  const std::vector<Indexed_point> before = data;
+  const auto maps = [] {
+    return CGAL::parameters::orientation_parameters().point_map(orienters::Point_map()).normal_map(
+      orienters::Normal_map());
+  };
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_neighbors(0)), std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_neighbors(-3)), std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().attraction_weight(0.)), std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().contraction_weight(-1.)), std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(not_a_number)), std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>())),
+               std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>{Point_3(infinity, 0, 0)})),
+               std::invalid_argument);
+  EXPECT_EQ(data, before);
+}
+
+TEST(BadInput, MoreNeighboursThanPoints)
+{
+  const shapes::Sample s = shapes::sphere(30, Point_3(0, 0, 0), 1., 6);
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(
+    s.points, s.true_normals, &unoriented, CGAL::parameters::number_of_neighbors(1000));
+  EXPECT_EQ(unoriented, 0u);
+  for (const Vector_3& n : oriented)
+    EXPECT_TRUE(is_unit(n));
+}

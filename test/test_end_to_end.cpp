@@ -1,0 +1,159 @@
+// The whole method with PCA normals: analytic shapes, CGAL's meshes sampled
+// with their face normals as truth beside mst_orient_normals, determinism,
+// Sequential and Parallel agreement, and cancellation.
+
+#include "orienters.h"
+#include "shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#ifndef CGAL_DATA_DIR
+#error "CGAL_DATA_DIR must name the unpacked data of libcgal-demo"
+#endif
+
+using ground_truth::Point_3;
+using ground_truth::Vector_3;
+
+namespace {
+
+double outward_after_orientation(const shapes::Sample& s, unsigned int pca_neighbors = 18)
+{
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> oriented =
+    orienters::contraction_visibility(s.points, ground_truth::pca_normals(s.points, pca_neighbors), &unoriented);
+  EXPECT_EQ(unoriented, 0u);
+  return ground_truth::outward_share(oriented, s.true_normals);
+}
+
+} // namespace
+
+TEST(EndToEnd, Sphere) { EXPECT_GE(outward_after_orientation(shapes::sphere(20000, Point_3(1, 2, 3), 2., 1)), 0.999); }
+
+TEST(EndToEnd, Torus) { EXPECT_GE(outward_after_orientation(shapes::torus(20000, Point_3(0, 0, 0), 1., 0.3, 2)), 0.995); }
+
+TEST(EndToEnd, TwoDisjointSpheresAreEachOrientedOutward)
+{
+  const shapes::Sample two =
+    shapes::join(shapes::sphere(8000, Point_3(0, 0, 0), 1., 3), shapes::sphere(3000, Point_3(4, 0, 0), 0.5, 4));
+  EXPECT_GE(outward_after_orientation(two), 0.999);
+}
+
+TEST(EndToEnd, OpenHemisphereIsConsistent)
+{
+  const shapes::Sample half = shapes::sphere(10000, Point_3(0, 0, 0), 1., 5, true);
+  const std::vector<Vector_3> oriented =
+    orienters::contraction_visibility(half.points, ground_truth::pca_normals(half.points, 18));
+  EXPECT_GE(ground_truth::consistent_share(oriented, half.true_normals), 0.995);
+}
+
+TEST(EndToEnd, ThinPlateKeepsItsTwoSheetsApart)
+{
+  // Two sheets 2 % of the size apart, about four sampling steps.
+  const shapes::Sample plate = shapes::plate(30000, 0.04, 6);
+  EXPECT_GE(outward_after_orientation(plate, 10), 0.97);
+}
+
+TEST(EndToEnd, PlanarPatchComesOutOnOneSide)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<Point_3> points;
+  std::vector<Vector_3> normals;
+  for (int i = 0; i < 3000; ++i)
+  {
+    points.emplace_back(unit(random), unit(random), 0.);
+    normals.emplace_back(0, 0, i % 3 ? 1. : -1.);
+  }
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals);
+  for (const Vector_3& n : oriented)
+    EXPECT_EQ(n, oriented.front());
+}
+
+struct Mesh_case
+{
+  const char* name;
+  double at_least; // share of points outward that the orienter must reach
+};
+
+class CgalMeshes : public ::testing::TestWithParam<Mesh_case> {};
+
+// 50K points with PCA (k = 18) normals: the bar of the project's issue, and
+// never more than half a point below mst_orient_normals on the same normals.
+TEST_P(CgalMeshes, AtLeastTheBarAndNotBelowMst)
+{
+  const Mesh_case c = GetParam();
+  ground_truth::Mesh mesh;
+  ASSERT_TRUE(ground_truth::load_mesh(std::string(CGAL_DATA_DIR) + "/meshes/" + c.name + ".off", mesh));
+  const ground_truth::Sample s = ground_truth::sample_mesh(mesh, 50000, 1);
+  const std::vector<Vector_3> unoriented = ground_truth::pca_normals(s.points, 18);
+  const double ours = ground_truth::outward_share(orienters::contraction_visibility(s.points, unoriented), s.true_normals);
+  const double mst = ground_truth::outward_share(orienters::mst(s.points, unoriented, 18), s.true_normals);
+  std::cout << c.name << ": contraction-visibility " << 100. * ours << " %, mst_orient_normals " << 100. * mst
+            << " %" << std::endl;
+  EXPECT_GE(ours, c.at_least);
+  EXPECT_GE(ours, mst - 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(Data, CgalMeshes,
+                         ::testing::Values(Mesh_case{"bunny00", 0.995}, Mesh_case{"armadillo", 0.995},
+                                           Mesh_case{"blade", 0.90}, Mesh_case{"man", 0.95},
+                                           Mesh_case{"lion", 0.99}, Mesh_case{"dino", 0.99}),
+                         [](const ::testing::TestParamInfo<Mesh_case>& info) {
+                           std::string name = info.param.name;
+                           return name;
+                         });
+
+TEST(Determinism, SequentialAndParallelAgreeAndRerunsAreIdentical)
+{
+  shapes::Sample s = shapes::join(shapes::torus(6000, Point_3(0, 0, 0), 1., 0.3, 8),
+                                  shapes::sphere(3000, Point_3(0, 0, 2), 0.5, 9));
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  const std::vector<Vector_3> sequential = orienters::contraction_visibility<CGAL::Sequential_tag>(s.points, normals);
+  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Sequential_tag>(s.points, normals));
+#ifdef CGAL_LINKED_WITH_TBB
+  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Parallel_tag>(s.points, normals));
+#endif
+}
+
+TEST(Callback, ReportsProgressInOrderUpToOne)
+{
+  const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 10);
+  std::vector<double> reported;
+  orienters::contraction_visibility(s.points, ground_truth::pca_normals(s.points, 18), nullptr,
+                                    CGAL::parameters::orientation_parameters().callback(
+                                      std::function<bool(double)>([&](double p) {
+                                        reported.push_back(p);
+                                        return true;
+                                      })));
+  ASSERT_GE(reported.size(), 5u);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GE(reported.front(), 0.);
+  EXPECT_EQ(reported.back(), 1.);
+}
+
+TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
+{
+  const shapes::Sample s = shapes::sphere(2000, Point_3(0, 0, 0), 1., 11);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  std::size_t total_calls = 0;
+  orienters::contraction_visibility(s.points, normals, nullptr,
+                                    CGAL::parameters::orientation_parameters().callback(
+                                      std::function<bool(double)>([&](double) { return ++total_calls, true; })));
+  // The last call reports 1 after everything is written: cancelling there is too late by design.
+  for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
+  {
+    std::vector<orienters::Indexed_point> data = orienters::indexed(s.points, normals);
+    const std::vector<orienters::Indexed_point> before = data;
+    std::size_t calls = 0;
+    const auto result = CGAL::orient_by_contraction_visibility(
+      data, CGAL::parameters::orientation_parameters()
+              .point_map(orienters::Point_map())
+              .normal_map(orienters::Normal_map())
+              .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));
+    EXPECT_EQ(result, data.begin()) << cancel_at;
+    EXPECT_EQ(data, before) << cancel_at;
+    EXPECT_EQ(calls, cancel_at);
+  }
+}

@@ -1,0 +1,288 @@
+// Each stage of the method on its own, on analytic shapes.
+
+#include "shapes.h"
+
+#include <CGAL/orient_by_contraction_visibility.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace internal = CGAL::Orient_by_contraction_visibility::internal;
+using internal::Point;
+using internal::Vector;
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Solver_traits;
+
+namespace {
+
+std::vector<std::array<double, 3> > coordinates_of(const std::vector<Point>& points)
+{
+  std::vector<std::array<double, 3> > c;
+  for (const Point& p : points)
+    c.push_back({{p.x(), p.y(), p.z()}});
+  return c;
+}
+
+std::vector<Point> normalized(const std::vector<Point>& points)
+{
+  const internal::Normalized_frame frame = internal::normalized_frame(coordinates_of(points));
+  std::vector<Point> result;
+  for (const Point& p : points)
+    result.push_back(frame.to_normalized(p.x(), p.y(), p.z()));
+  return result;
+}
+
+double bbox_diagonal(const std::vector<Point>& points)
+{
+  const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
+}
+
+} // namespace
+
+TEST(Normalization, CentresTheBoxAndScalesItsDiagonalTo1_6)
+{
+  for (double offset : {0., 1e6, -3e12})
+    for (double size : {1e-300, 1e-3, 1., 1e300})
+    {
+      const std::vector<Point> points = {Point(offset, offset, offset), Point(offset + size, offset + 2 * size, offset),
+                                         Point(offset + size / 2, offset, offset + 3 * size)};
+      if (offset != 0. && size < 1e-3 * std::abs(offset))
+        continue; // not representable around that offset
+      const std::vector<Point> frame = normalized(points);
+      const CGAL::Bbox_3 box = CGAL::bbox_3(frame.begin(), frame.end());
+      EXPECT_NEAR(bbox_diagonal(frame), internal::normalized_diagonal, 1e-9) << offset << " " << size;
+      EXPECT_NEAR(box.xmin() + box.xmax(), 0., 1e-9);
+      EXPECT_NEAR(box.ymin() + box.ymax(), 0., 1e-9);
+      EXPECT_NEAR(box.zmin() + box.zmax(), 0., 1e-9);
+    }
+}
+
+TEST(Normalization, IdenticalPointsStayFinite)
+{
+  const std::vector<Point> frame = normalized(std::vector<Point>(5, Point(7, 7, 7)));
+  for (const Point& p : frame)
+    EXPECT_EQ(p, CGAL::ORIGIN);
+}
+
+TEST(Neighborhoods, TangentialDistanceFavoursTheTangentPlane)
+{
+  const Vector up(0, 0, 1);
+  // Same distance, one neighbour in the tangent plane, one straight above.
+  const double tangential = internal::tangential_distance(Point(0, 0, 0), up, Point(0.01, 0, 0), up);
+  const double across = internal::tangential_distance(Point(0, 0, 0), up, Point(0, 0, 0.01), up);
+  EXPECT_LT(tangential, across);
+  // Signs of the normals do not matter.
+  EXPECT_DOUBLE_EQ(tangential, internal::tangential_distance(Point(0, 0, 0), up, Point(0.01, 0, 0), -up));
+}
+
+TEST(Neighborhoods, Eq3FilterDropsNeighboursOnANearbySheet)
+{
+  // Two parallel sheets closer than the sampling step along x: plain kNN links them, eq. 3 mostly does not.
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j)
+      for (double z : {0., 0.012})
+      {
+        points.emplace_back(i * 0.02, j * 0.01, z);
+        normals.emplace_back(0, 0, 1);
+      }
+  const internal::Neighborhoods nb = internal::tangential_neighborhoods<CGAL::Sequential_tag>(points, normals, 10);
+  std::size_t across = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (const std::size_t* j = nb.graph.begin(i); j != nb.graph.end(i); ++j)
+      if (points[i].z() != points[*j].z())
+        ++across;
+  EXPECT_LT(double(across), 0.02 * double(nb.graph.neighbors.size()));
+  EXPECT_GT(nb.mean_extent, 0.);
+}
+
+TEST(Neighborhoods, GraphIsSymmetricAndComponentsAreSeparated)
+{
+  shapes::Sample two = shapes::join(shapes::sphere(800, Point(0, 0, 0), 1., 1), shapes::sphere(800, Point(5, 0, 0), 1., 2));
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(two.points, two.true_normals, 10);
+  for (std::size_t i = 0; i < two.points.size(); ++i)
+  {
+    EXPECT_GE(nb.graph.degree(i), internal::kept_neighbors(10));
+    for (const std::size_t* j = nb.graph.begin(i); j != nb.graph.end(i); ++j)
+    {
+      EXPECT_NE(*j, i);
+      EXPECT_TRUE(std::binary_search(nb.graph.begin(*j), nb.graph.end(*j), i));
+    }
+  }
+  std::size_t count = 0;
+  const std::vector<std::size_t> component =
+    internal::label_components(nb.graph, [](std::size_t, std::size_t) { return true; }, count);
+  EXPECT_EQ(count, 2u);
+  EXPECT_NE(component.front(), component.back());
+}
+
+TEST(Laplacian, RowsSumToZeroAndSkipIsolatedPoints)
+{
+  internal::Neighbor_graph graph;
+  graph.row_begin = {0, 2, 3, 4, 4};
+  graph.neighbors = {1, 2, 0, 0};
+  const internal::Sparse_matrix L = internal::combinatorial_laplacian(graph);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(4);
+  EXPECT_LT((L * ones).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(L.coeff(0, 0), 1.);
+  EXPECT_DOUBLE_EQ(L.coeff(0, 1), -0.5);
+  EXPECT_EQ(L.row(3).norm(), 0.);
+}
+
+TEST(Contraction, MovesSpherePointsInwardOnAverage)
+{
+  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 1., 3);
+  const std::vector<Point> points = normalized(sphere.points);
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(points, sphere.true_normals, 10);
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  std::vector<Point> contracted;
+  ASSERT_TRUE(internal::contract_points(solver, points, 1. / (5. * nb.mean_extent), 2., contracted));
+  double radial_shift = 0.;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    radial_shift += std::sqrt((points[i] - CGAL::ORIGIN).squared_length()) -
+                    std::sqrt((contracted[i] - CGAL::ORIGIN).squared_length());
+  EXPECT_GT(radial_shift / double(points.size()), 0.);
+}
+
+TEST(HiddenPointRemoval, SeesTheNearHemisphereOnly)
+{
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.5, 4);
+  std::vector<char> visible;
+  ASSERT_TRUE(internal::mark_visible_points(sphere.points, Point(0, 0, 3), 1., visible));
+  std::size_t near_seen = 0, near = 0, far_seen = 0;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+  {
+    const double z = sphere.points[i].z();
+    if (z > 0.25)
+    {
+      ++near;
+      near_seen += visible[i];
+    }
+    if (z < -0.1)
+      far_seen += visible[i];
+  }
+  EXPECT_GT(double(near_seen), 0.9 * double(near));
+  EXPECT_EQ(far_seen, 0u);
+}
+
+TEST(HiddenPointRemoval, DegenerateSetsDoNotThrow)
+{
+  std::vector<char> visible;
+  const std::vector<Point> coincident(4, Point(1, 1, 1));
+  EXPECT_FALSE(internal::mark_visible_points(coincident, Point(1, 1, 1), 1., visible));
+  EXPECT_EQ(visible, std::vector<char>(4, 0));
+  const std::vector<Point> collinear = {Point(0, 0, 0), Point(1, 0, 0), Point(2, 0, 0)};
+  internal::mark_visible_points(collinear, Point(-1, 0, 0), 1., visible);
+  EXPECT_EQ(visible.size(), 3u);
+}
+
+TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
+{
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
+  // An idealised contraction: every point moved 2 % toward the centre.
+  std::vector<Point> contracted;
+  std::vector<Vector> unoriented;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+  {
+    contracted.push_back(CGAL::ORIGIN + 0.98 * (sphere.points[i] - CGAL::ORIGIN));
+    unoriented.push_back(i % 2 ? sphere.true_normals[i] : -sphere.true_normals[i]);
+  }
+  std::vector<int> votes;
+  ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
+    sphere.points, contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes));
+  std::size_t voted = 0, right = 0;
+  const std::vector<Vector> oriented = internal::orient_by_votes(unoriented, sphere.points, contracted, votes);
+  for (std::size_t i = 0; i < votes.size(); ++i)
+  {
+    EXPECT_GE(votes[i], 0) << "a contracted point inside the sphere was seen";
+    if (votes[i] != 0)
+    {
+      ++voted;
+      right += oriented[i] * sphere.true_normals[i] > 0.;
+    }
+  }
+  EXPECT_GT(voted, sphere.points.size() / 2);
+  EXPECT_EQ(right, voted);
+}
+
+TEST(VisibilityVoting, CancelStopsBetweenRounds)
+{
+  const shapes::Sample sphere = shapes::sphere(500, Point(0, 0, 0), 0.8, 6);
+  std::vector<int> votes;
+  std::size_t calls = 0;
+  EXPECT_FALSE(internal::visibility_votes<CGAL::Sequential_tag>(
+    sphere.points, sphere.points, internal::viewcube_viewpoints(), 1., [&](std::size_t) { return ++calls < 3; }, votes));
+  EXPECT_EQ(calls, 3u);
+}
+
+TEST(Smoothing, FlipKeepsTheSignOnAZeroDotProduct)
+{
+  const std::vector<Vector> a = {Vector(0, 0, 1), Vector(0, 0, 1), Vector(1, 0, 0)};
+  const std::vector<Vector> b = {Vector(0, 0, -2), Vector(0, 0, 3), Vector(0, 1, 0)};
+  const std::vector<Vector> f = internal::flip(a, b);
+  EXPECT_EQ(f[0], Vector(0, 0, -1));
+  EXPECT_EQ(f[1], Vector(0, 0, 1));
+  EXPECT_EQ(f[2], Vector(1, 0, 0));
+}
+
+TEST(Smoothing, FillsZeroConfidencePointsFromTheirNeighbours)
+{
+  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 7);
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  // Confidence only where x > 0, and there the true normal; elsewhere a wrong target with zero weight.
+  std::vector<Vector> target;
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+  {
+    const bool confident = sphere.points[i].x() > 0.;
+    target.push_back(confident ? sphere.true_normals[i] : -sphere.true_normals[i]);
+    weights.push_back(confident ? 4. : 0.);
+  }
+  std::vector<Vector> smoothed;
+  ASSERT_TRUE(internal::smooth_normals(solver, target, weights, smoothed));
+  std::size_t right = 0, filled = 0;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    if (sphere.points[i].x() > -0.3 && sphere.points[i].x() <= 0.)
+    {
+      ++filled;
+      right += smoothed[i] * sphere.true_normals[i] > 0.;
+    }
+  EXPECT_GT(double(right), 0.95 * double(filled));
+}
+
+TEST(Smoothing, ComponentsWithoutVotesAreConstrained)
+{
+  const std::vector<int> votes = {0, 3, 0, 0};
+  const std::vector<std::size_t> component = {0, 0, 1, 1};
+  EXPECT_EQ(internal::visibility_weights(votes, component, 2), (std::vector<double>{0., 9., 1., 1.}));
+}
+
+TEST(MajorityRegions, AFlippedCapIsTheMinority)
+{
+  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 8);
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
+  std::vector<Vector> normals;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    normals.push_back(sphere.points[i].z() > 0.6 ? -sphere.true_normals[i] : sphere.true_normals[i]);
+  const std::vector<std::size_t> component(sphere.points.size(), 0);
+  const std::vector<double> confidence = internal::majority_confidences(nb.graph, normals, component, 1, 25.);
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    EXPECT_EQ(confidence[i], sphere.points[i].z() > 0.6 ? 0. : 25.) << i;
+  // The second smoothing then corrects the cap.
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  std::vector<Vector> smoothed;
+  ASSERT_TRUE(internal::smooth_normals(solver, normals, confidence, smoothed));
+  const std::vector<Vector> corrected = internal::flip(normals, smoothed);
+  std::size_t right = 0;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    right += corrected[i] * sphere.true_normals[i] > 0.;
+  EXPECT_EQ(right, sphere.points.size());
+}

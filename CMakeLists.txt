@@ -9,6 +9,8 @@ endif()
 # Every program (examples, tools, tests, benchmarks) lands in build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# CGAL's config declares BUILD_TESTING OFF before include(CTest) would: say ON first.
+option(BUILD_TESTING "Build the tests" ON)
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 include(CGAL_Eigen3_support)

@@ -6,3 +6,9 @@ target_include_directories(orientation_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/t
 target_compile_definitions(orientation_benchmark PRIVATE
   CGAL_DATA_DIR="${CGAL_DATA_DIR}"
   BENCHMARK_OUTPUT_DIR="${PROJECT_SOURCE_DIR}/doc")
+
+# Accuracy for one parameter setting beside mst_orient_normals (doc/tuning.md).
+add_executable(parameter_sweep parameter_sweep.cpp)
+target_link_libraries(parameter_sweep PRIVATE CGAL::Orient_by_contraction_visibility)
+target_include_directories(parameter_sweep PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+target_compile_definitions(parameter_sweep PRIVATE CGAL_DATA_DIR="${CGAL_DATA_DIR}")

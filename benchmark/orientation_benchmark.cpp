@@ -12,6 +12,8 @@
 // /proc/self/clear_refs, reads VmRSS, runs the task alone, and reads VmHWM: memory = VmHWM - VmRSS,
 // the extra resident memory of the task itself, measured in a process that ran nothing else.
 // Times are wall-clock times of the call alone (both methods may use the 2 cores through TBB).
+// A child's address space is limited to the memory available when it starts (RLIMIT_AS), so a
+// run too large for the machine is reported as failed instead of calling the OOM killer.
 //
 // Usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR]
 //   --quick   a subset in a few minutes; prints Markdown tables on stdout, writes no file
@@ -23,9 +25,7 @@
 #include "ground_truth.h"
 
 #include <CGAL/mst_orient_normals.h>
-#ifndef BENCHMARK_WITHOUT_OURS  // development switch while the public header is being written
 #include <CGAL/orient_by_contraction_visibility.h>
-#endif
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/poisson_surface_reconstruction.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -95,6 +95,17 @@ long proc_status_kb(const char* name)
   return -1;
 }
 
+// Reads a "Name:   value kB" line of /proc/meminfo; -1 if absent.
+long meminfo_kb(const char* name)
+{
+  std::ifstream in("/proc/meminfo");
+  std::string line;
+  const std::string key = std::string(name) + ":";
+  while (std::getline(in, line))
+    if (line.compare(0, key.size(), key) == 0) return std::atol(line.c_str() + key.size());
+  return -1;
+}
+
 // Writes points and normals as: count, then x y z nx ny nz doubles per point.
 bool write_input(const std::string& path, const std::vector<Point_3>& points, const std::vector<Vector_3>& normals)
 {
@@ -156,11 +167,7 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
   if (task == "mst") {
     unoriented = CGAL::mst_orient_normals(entries, k_normals, np);
   } else if (task == "ours") {
-#ifndef BENCHMARK_WITHOUT_OURS
     unoriented = CGAL::orient_by_contraction_visibility(entries, np);
-#else
-    return 5;
-#endif
   } else if (task == "poisson") {
     const double spacing = CGAL::compute_average_spacing<gt::Concurrency_tag>(entries, 6, np);
     ok = CGAL::poisson_surface_reconstruction_delaunay(entries.begin(), entries.end(), Entry_point_map(),
@@ -225,6 +232,9 @@ Child_result run_child(const std::string& task, const std::vector<Point_3>& poin
   const std::string in = g_temp_dir + "/in" + std::to_string(counter) + ".bin";
   const std::string out = g_temp_dir + "/out" + std::to_string(counter++) + ".txt";
   if (!write_input(in, points, normals)) { r.error = "cannot write " + in; return r; }
+  // A child may not use more than the memory available now: a 10M-point run fails cleanly
+  // (bad_alloc) instead of waking the OOM killer on a machine shared with others.
+  const long available_kb = meminfo_kb("MemAvailable");
   std::cout.flush();
   std::cerr.flush();
   const pid_t pid = fork();
@@ -232,6 +242,11 @@ Child_result run_child(const std::string& task, const std::vector<Point_3>& poin
   if (pid == 0) {
     const int log = open((out + ".log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);  // child's messages
     if (log >= 0) dup2(log, 2);
+    if (available_kb > 0) {
+      const rlim_t limit = rlim_t(available_kb) * 1024 * 9 / 10 + (rlim_t(1) << 30);  // + 1 GB of address space
+      const struct rlimit rl = {limit, limit};
+      setrlimit(RLIMIT_AS, &rl);
+    }
     execl("/proc/self/exe", "orientation_benchmark", "--child", task.c_str(), in.c_str(), out.c_str(),
           static_cast<char*>(nullptr));
     _exit(127);
@@ -820,7 +835,8 @@ int main(int argc, char** argv)
        << "\"k unoriented\": points an orienter reported as not oriented (their normals are left as given). "
        << "Time: wall-clock time of the orientation call alone. Memory: extra peak resident memory of the call, "
        << "measured in a fresh process per call (VmHWM after the call minus VmRSS before it, the peak reset "
-       << "through /proc/self/clear_refs), so neither orienter sees the other's memory.\n\n"
+       << "through /proc/self/clear_refs), so neither orienter sees the other's memory. A process may use at "
+       << "most the memory available when it starts (RLIMIT_AS): beyond, the run is reported as failed.\n\n"
        << "## Models\n\n" << models_md
        << "\n## Summary: mean over models\n\n" << summary_table(accuracy, defects, estimators)
        << "\nCases where orient_by_contraction_visibility is more than 0.5 points below mst_orient_normals:\n\n" << below_mst(accuracy)

@@ -486,6 +486,7 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
                       .viewpoints(viewpoints)
                       .attraction_weight(o.attraction_weight)
                       .hpr_radius_exponent(o.hpr_exponent)
+                      .confidence_weight_scales(o.confidence_scales)
                       .callback(progress);
     with_contraction_weight(np, o, [&](const auto& full_np) {
       const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work, full_np);

@@ -33,7 +33,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_output_extension error_output_folder_missing error_two_inputs error_missing_value
     error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
     error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
-    error_contraction_text error_hpr_nan error_hpr_negative error_viewpoints_7 error_viewpoints_both
+    error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_viewpoints_7 error_viewpoints_both
     error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
     error_normals_input_without_normals error_normals_unknown error_method_unknown error_mst_option_with_cv
     error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
@@ -230,7 +230,7 @@ elseif(CASE STREQUAL "viewpoints_file")
 elseif(CASE STREQUAL "weights")
   sphere(sphere.xyz 1500)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --neighbors 12 --attraction-weight 3
-                            --contraction-weight 0.5 --hpr-exponent 2
+                            --contraction-weight 0.5 --hpr-exponent 2 --confidence-scales 1
                   CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --min-outward 0.95)
 
 elseif(CASE MATCHES "^reconstruct_")
@@ -283,7 +283,7 @@ elseif(CASE STREQUAL "help")
   endif()
   foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --render --size --view --up --quiet
                  --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file
-                 --hpr-exponent --attraction-weight --contraction-weight --mst-neighbors --help)
+                 --hpr-exponent --attraction-weight --contraction-weight --confidence-scales --mst-neighbors --help)
     string(FIND "${out}" "  ${option} " at)
     if(at EQUAL -1)
       string(FIND "${out}" " ${option}," at)
@@ -390,6 +390,9 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "hpr_nan")
     set(args "${IN}" ${targets} --hpr-exponent nan)
     set(expect "--hpr-exponent expects a number")
+  elseif(name STREQUAL "confidence_scales_zero")
+    set(args "${IN}" ${targets} --confidence-scales 1,0)
+    set(expect "--confidence-scales must list positive numbers")
   elseif(name STREQUAL "hpr_negative")
     set(args "${IN}" ${targets} --hpr-exponent -1)
     set(expect "--hpr-exponent must be positive")

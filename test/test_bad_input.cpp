@@ -193,6 +193,10 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>{Point_3(infinity, 0, 0)})),
                std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>())),
+               std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>{1., 0.})),
+               std::invalid_argument);
   EXPECT_EQ(data, before);
 }
 

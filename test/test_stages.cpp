@@ -286,3 +286,25 @@ TEST(MajorityRegions, AFlippedCapIsTheMinority)
     right += corrected[i] * sphere.true_normals[i] > 0.;
   EXPECT_EQ(right, sphere.points.size());
 }
+
+TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)
+{
+  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 9);
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
+  const auto edges = internal::reliable_edges(nb.graph, sphere.points, sphere.true_normals);
+  EXPECT_GT(edges.size(), sphere.points.size());
+  const std::vector<std::size_t> component(sphere.points.size(), 0);
+  EXPECT_EQ(internal::disagreements(edges, sphere.true_normals, component, 1), std::vector<std::size_t>{0});
+  std::vector<Vector> capped;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    capped.push_back(sphere.points[i].z() > 0.6 ? -sphere.true_normals[i] : sphere.true_normals[i]);
+  EXPECT_GT(internal::disagreements(edges, capped, component, 1).front(), 20u);
+  // An edge across two parallel sheets is not reliable: its orientations need not agree.
+  internal::Neighbor_graph pair;
+  pair.row_begin = {0, 1, 2};
+  pair.neighbors = {1, 0};
+  const std::vector<Point> across = {Point(0, 0, 0), Point(0, 0, 0.01)};
+  const std::vector<Vector> up = {Vector(0, 0, 1), Vector(0, 0, 1)};
+  EXPECT_TRUE(internal::reliable_edges(pair, across, up).empty());
+}

@@ -45,6 +45,7 @@ struct Options
   double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
   std::optional<double> contraction_weight;
+  std::vector<double> confidence_scales = CGAL::Orient_by_contraction_visibility::Defaults::confidence_weight_scales();
 
   // CGAL::mst_orient_normals()
   std::size_t mst_neighbors = 18;
@@ -123,6 +124,9 @@ Orientation:
   --attraction-weight W      W_H of the contraction (default @WH@; W > 0)
   --contraction-weight W     W_L of the contraction (default @WL@, E the
                              mean neighbourhood extent; W > 0)
+  --confidence-scales A,B..  scales a of the first smoothing's weights
+                             W(c) = a c^2 to try, the most consistent result
+                             kept (default @CS@; 1 alone is the paper's)
   mst:
   --mst-neighbors K          neighbours of the Riemannian graph (default 18,
                              at least 2)
@@ -146,6 +150,10 @@ PICTURE file created or overwritten.
   fill("@G@", number(D::hpr_radius_exponent));
   fill("@WH@", number(D::attraction_weight));
   fill("@WL@", "1/(" + number(1. / D::contraction_factor) + "E)");
+  std::string scales;
+  for(double a : D::confidence_weight_scales())
+    scales += (scales.empty() ? "" : ",") + number(a);
+  fill("@CS@", scales);
   return text;
 }
 
@@ -310,6 +318,23 @@ inline Options parse_options(int argc, char** argv)
       if(!(w > 0.))
         throw Error("--attraction-weight must be positive");
       o.attraction_weight = w;
+      given_weights = true;
+    }
+    else if(name == "--confidence-scales")
+    {
+      const std::string v = next();
+      o.confidence_scales.clear();
+      std::size_t start = 0;
+      for(std::size_t comma = v.find(','); ; comma = v.find(',', start))
+      {
+        const double a = parse_double(name, v.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if(!(a > 0.))
+          throw Error("--confidence-scales must list positive numbers, not '" + v + "'");
+        o.confidence_scales.push_back(a);
+        if(comma == std::string::npos)
+          break;
+        start = comma + 1;
+      }
       given_weights = true;
     }
     else if(name == "--contraction-weight")

@@ -19,6 +19,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -47,6 +48,13 @@ struct Defaults
   static constexpr double attraction_weight = 2.;        // W_H, Section 3.1
   static constexpr double contraction_factor = 1. / 5.;  // W_L = 1 / (5 E), Section 3.1
   static constexpr double hpr_radius_exponent = 1.;      // gamma of HPR, see README's accuracy table
+  /// Scales alpha of the eq. 4 weights W(c) = alpha c^2 tried, the most
+  /// self-consistent result kept (see consistency_selection.h). {1} is the
+  /// paper's formulation. On 16 CGAL meshes x {clean, 0.5 %, 1 % noise},
+  /// 30K points, PCA k = 18 normals (doc/tuning.md), adding 0.01 lifted the
+  /// mean outward share from 89.6 % to 91.3 % (mst_orient_normals: 77.7 %) and
+  /// cut the cases more than half a point below mst_orient_normals from 9 to 5.
+  static std::vector<double> confidence_weight_scales() { return {1., 0.01}; }
 };
 
 namespace internal {
@@ -103,14 +111,14 @@ struct Progress
 constexpr double neighborhoods_done = 0.08;
 constexpr double contraction_done = 0.15;
 constexpr double voting_done = 0.90;
-constexpr double first_smoothing_done = 0.95;
 
 /// The method on orientable points in the normalized frame: N_out, and the votes.
 template <typename ConcurrencyTag, typename SolverTraits>
 bool orient_normalized(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
                        std::size_t number_of_neighbors, double attraction_weight, double contraction_factor,
                        const double* contraction_weight, const std::vector<Point>& viewpoints,
-                       double hpr_radius_exponent, const SolverTraits& solver_traits, const Progress& progress,
+                       double hpr_radius_exponent, const std::vector<double>& confidence_weight_scales,
+                       const SolverTraits& solver_traits, const Progress& progress,
                        std::vector<Vector>& oriented, std::vector<int>& votes)
 {
   // Neighbourhoods with the tangential-favoured filter (eq. 3) and their Laplacian.
@@ -141,26 +149,43 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return false;
   const std::vector<Vector> voted = orient_by_votes(input_normals, points, contracted, votes);
 
-  // Visibility-confidence-weighted smoothing (eq. 4).
-  std::vector<Vector> smoothed;
-  if (!smooth_normals(solver, voted, visibility_weights(votes, component, number_of_components), smoothed))
-    smoothed = voted;
-  if (!progress.report(first_smoothing_done))
-    return false;
-
-  // Majority-determined smoothing (eq. 5), then N_out = Flip(N_in, N_sm).
-  const std::vector<Vector> consistent = flip(input_normals, smoothed);
+  // For each scale of the confidence weights: the visibility-confidence-
+  // weighted smoothing (eq. 4), the majority-determined smoothing (eq. 5) and
+  // N_out = Flip(N_in, N_sm). Each piece keeps its most consistent result.
+  const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
   int largest_vote = 0;
   for (int c : votes)
     largest_vote = (std::max)(largest_vote, std::abs(c));
   const double majority_confidence = largest_vote > 0 ? double(largest_vote) * double(largest_vote) : 1.;
-  std::vector<Vector> majority_smoothed;
-  if (!smooth_normals(solver, consistent,
-                      majority_confidences(neighborhoods.graph, consistent, component, number_of_components,
-                                           majority_confidence),
-                      majority_smoothed))
-    majority_smoothed = consistent;
-  oriented = flip(input_normals, majority_smoothed);
+  const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
+    reliable_edges(neighborhoods.graph, points, input_normals);
+  std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
+  oriented = input_normals;
+  for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
+  {
+    std::vector<double> weights(visibility);
+    for (double& w : weights)
+      w *= confidence_weight_scales[s];
+    std::vector<Vector> smoothed;
+    if (!smooth_normals(solver, voted, weights, smoothed))
+      smoothed = voted;
+    const std::vector<Vector> consistent = flip(input_normals, smoothed);
+    std::vector<Vector> majority_smoothed;
+    if (!smooth_normals(solver, consistent,
+                        majority_confidences(neighborhoods.graph, consistent, component, number_of_components,
+                                             majority_confidence),
+                        majority_smoothed))
+      majority_smoothed = consistent;
+    const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
+    const std::vector<std::size_t> count = disagreements(must_agree, candidate, component, number_of_components);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (count[component[i]] < fewest_disagreements[component[i]])
+        oriented[i] = candidate[i];
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
+    if (!progress.report(voting_done + (1. - voting_done) * double(s + 1) / double(confidence_weight_scales.size() + 1)))
+      return false;
+  }
   return true;
 }
 
@@ -181,6 +206,21 @@ std::vector<Point> to_internal_viewpoints(const ViewpointRange& range)
 }
 
 inline std::vector<Point> to_internal_viewpoints(internal_np::Param_not_found) { return viewcube_viewpoints(); }
+
+template <typename ScaleRange>
+std::vector<double> to_scales(const ScaleRange& range)
+{
+  std::vector<double> scales;
+  for (const auto& s : range)
+  {
+    if (!(std::isfinite(double(s)) && double(s) > 0.))
+      throw std::invalid_argument("orient_by_contraction_visibility: confidence_weight_scales must be positive and finite");
+    scales.push_back(double(s));
+  }
+  if (scales.empty())
+    throw std::invalid_argument("orient_by_contraction_visibility: confidence_weight_scales is empty");
+  return scales;
+}
 
 inline void check_parameter(bool valid, const char* message)
 {
@@ -268,6 +308,14 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamType{`double`, finite}
        \cgalParamDefault{1}
      \cgalParamNEnd
+     \cgalParamNBegin{confidence_weight_scales}
+       \cgalParamDescription{the scales alpha of the weights W(c) = alpha c^2 of the first smoothing
+                             (paper, eq. 4) to try; each connected piece keeps the result with the
+                             fewest disagreements between neighbours whose normals must agree.
+                             `{1.}` is the paper's formulation}
+       \cgalParamType{a range of positive `double`, not empty}
+       \cgalParamDefault{`{1., 0.01}`}
+     \cgalParamNEnd
      \cgalParamNBegin{confidence_map}
        \cgalParamDescription{receives the visibility vote c_i of each point (0 for points that
                              cannot be oriented)}
@@ -344,6 +392,9 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
                                                       oriented::Defaults::hpr_radius_exponent);
   const std::vector<Point> viewpoints =
     oriented::internal::to_internal_viewpoints(get_parameter(np, internal_np::viewpoints));
+  const std::vector<double> confidence_weight_scales = oriented::internal::to_scales(
+    choose_parameter(get_parameter(np, internal_np::confidence_weight_scales),
+                     oriented::Defaults::confidence_weight_scales()));
   oriented::internal::check_parameter(k >= 1, "number_of_neighbors must be at least 1");
   oriented::internal::check_parameter(std::isfinite(attraction_weight) && attraction_weight > 0.,
                                       "attraction_weight must be positive and finite");
@@ -398,7 +449,7 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     if (!oriented::internal::orient_normalized<ConcurrencyTag>(
           normalized, unique_normals, std::size_t(k), attraction_weight, oriented::Defaults::contraction_factor,
           has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
-          solver_traits, progress, unique_oriented, unique_votes))
+          confidence_weight_scales, solver_traits, progress, unique_oriented, unique_votes))
       return points.begin();
     std::vector<Vector> representative_oriented(coordinates.size());
     votes.resize(coordinates.size());

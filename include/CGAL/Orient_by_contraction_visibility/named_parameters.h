@@ -31,6 +31,7 @@ enum contraction_weight_t { contraction_weight };
 enum viewpoints_t { viewpoints };
 enum hpr_radius_exponent_t { hpr_radius_exponent };
 enum confidence_map_t { confidence_map };
+enum confidence_weight_scales_t { confidence_weight_scales };
 
 } // namespace internal_np
 
@@ -59,6 +60,7 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(viewpoints_t, viewpoints, viewpoints)
   CGAL_add_named_parameter(hpr_radius_exponent_t, hpr_radius_exponent, hpr_radius_exponent)
   CGAL_add_named_parameter(confidence_map_t, confidence_map, confidence_map)
+  CGAL_add_named_parameter(confidence_weight_scales_t, confidence_weight_scales, confidence_weight_scales)
 #undef CGAL_add_named_parameter
 };
 
@@ -84,6 +86,7 @@ CGAL_add_orientation_parameter(contraction_weight_t, contraction_weight)
 CGAL_add_orientation_parameter(viewpoints_t, viewpoints)
 CGAL_add_orientation_parameter(hpr_radius_exponent_t, hpr_radius_exponent)
 CGAL_add_orientation_parameter(confidence_map_t, confidence_map)
+CGAL_add_orientation_parameter(confidence_weight_scales_t, confidence_weight_scales)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

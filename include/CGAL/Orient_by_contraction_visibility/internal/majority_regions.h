@@ -19,10 +19,9 @@ namespace internal {
 
 /// Region label of each point under the orientation `normals`.
 inline std::vector<std::size_t> orientation_regions(const Neighbor_graph& graph, const std::vector<Vector>& normals,
-                                                    std::size_t& number_of_regions, double min_agreement = 0.)
+                                                    std::size_t& number_of_regions)
 {
-  return label_components(graph,
-                          [&](std::size_t i, std::size_t j) { return normals[i] * normals[j] > min_agreement; },
+  return label_components(graph, [&](std::size_t i, std::size_t j) { return normals[i] * normals[j] > 0.; },
                           number_of_regions);
 }
 
@@ -30,11 +29,10 @@ inline std::vector<std::size_t> orientation_regions(const Neighbor_graph& graph,
 /// first one found on a tie), 0 elsewhere.
 inline std::vector<double> majority_confidences(const Neighbor_graph& graph, const std::vector<Vector>& normals,
                                                 const std::vector<std::size_t>& component,
-                                                std::size_t number_of_components, double majority_confidence,
-                                                double min_agreement = 0.)
+                                                std::size_t number_of_components, double majority_confidence)
 {
   std::size_t number_of_regions = 0;
-  const std::vector<std::size_t> region = orientation_regions(graph, normals, number_of_regions, min_agreement);
+  const std::vector<std::size_t> region = orientation_regions(graph, normals, number_of_regions);
   std::vector<std::size_t> region_size(number_of_regions, 0);
   for (std::size_t r : region)
     ++region_size[r];

@@ -1,0 +1,167 @@
+# ctest cases of the *_example programs: each runs an example in a folder of
+# its own, checks its exit status and the counts it prints, then checks the
+# file it wrote with test/tool/check_example_output.cpp.
+#
+# Included from test/CMakeLists.txt:
+#   include(${PROJECT_SOURCE_DIR}/examples/examples_tests.cmake)
+# registers the cases. The same file run as `cmake -DCASE=... -P` runs one
+# case (see the script part below).
+
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  add_executable(examples_check ${CMAKE_CURRENT_LIST_DIR}/../test/tool/check_example_output.cpp)
+  target_link_libraries(examples_check PRIVATE CGAL::CGAL)
+
+  # CASE names are <example>.<case>.
+  set(_example_cases custom_property_maps_example.default)
+  if(CGAL_DATA_DIR)
+    list(APPEND _example_cases
+      orient_normals_example.default orient_normals_example.kitten orient_normals_example.missing_input
+      orient_point_set_3_example.default orient_point_set_3_example.kitten
+      orient_and_reconstruct_example.default orient_and_reconstruct_example.sphere
+      compare_with_mst_example.default compare_with_mst_example.sphere)
+  else()
+    message(STATUS "CGAL data not found: only custom_property_maps_example is tested")
+  endif()
+
+  foreach(_case IN LISTS _example_cases)
+    string(REGEX REPLACE "\\..*" "" _example "${_case}")
+    add_test(NAME examples.${_case}
+      COMMAND ${CMAKE_COMMAND}
+        -DCASE=${_case}
+        -DEXAMPLE=$<TARGET_FILE:${_example}>
+        -DCHECK=$<TARGET_FILE:examples_check>
+        -DDATA=${CGAL_DATA_DIR}/points_3
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/examples_tests/${_case}
+        -P ${CMAKE_CURRENT_LIST_FILE})
+    set_tests_properties(examples.${_case} PROPERTIES TIMEOUT 300 LABELS examples)
+  endforeach()
+  return()
+endif()
+
+# ---------------------------------------------------------------------------
+# Script mode: one case. CASE, EXAMPLE, CHECK, DATA and WORK are given.
+
+cmake_minimum_required(VERSION 3.16)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+
+# Runs the example with ARGN in WORK; sets rc, out, err in the caller.
+macro(run_example)
+  execute_process(COMMAND "${EXAMPLE}" ${ARGN} WORKING_DIRECTORY "${WORK}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${EXAMPLE} ${ARGN}\nexit status: ${rc}\nstdout:\n${out}stderr:\n${err}")
+endmacro()
+
+# The example must succeed and print every regular expression of ARGN.
+macro(example_ok)
+  cmake_parse_arguments(E "" "" "ARGS;EXPECT" ${ARGN})
+  run_example(${E_ARGS})
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the example failed with status ${rc}")
+  endif()
+  foreach(regex IN LISTS E_EXPECT)
+    if(NOT out MATCHES "${regex}")
+      message(FATAL_ERROR "stdout does not match '${regex}'")
+    endif()
+  endforeach()
+endmacro()
+
+# Runs the checker; fails the case when it fails.
+function(check)
+  execute_process(COMMAND "${CHECK}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "check ${ARGN}: ${out}${err}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "check failed: ${out}${err}")
+  endif()
+endfunction()
+
+set(sphere "${DATA}/sphere_1k.xyz") # 1050 points
+set(kitten "${DATA}/kitten.xyz")    # 5210 points
+
+if(CASE STREQUAL "orient_normals_example.default")
+  # No argument: CGAL::data_file_path("points_3/sphere_1k.xyz"), written to
+  # oriented_normals.ply in the working folder.
+  example_ok(EXPECT "Read 1050 points\n" "1050 points oriented, 0 unoriented\n" "Wrote oriented_normals.ply\n")
+  check(points "${WORK}/oriented_normals.ply" 1050 --min-outward 0.999)
+
+elseif(CASE STREQUAL "orient_normals_example.kitten")
+  example_ok(ARGS "${kitten}" "${WORK}/kitten.ply" EXPECT "Read 5210 points\n" "5210 points oriented, 0 unoriented\n")
+  check(points "${WORK}/kitten.ply" 5210 --min-outward 0.9)
+
+elseif(CASE STREQUAL "orient_normals_example.missing_input")
+  run_example("${WORK}/nothing.xyz" "${WORK}/out.ply")
+  if(rc EQUAL 0 OR NOT err MATCHES "Error: cannot read file" OR EXISTS "${WORK}/out.ply")
+    message(FATAL_ERROR "expected a failure with 'Error: cannot read file' and no output")
+  endif()
+
+elseif(CASE MATCHES "^orient_point_set_3_example\\.")
+  if(CASE MATCHES "default$")
+    set(args)
+    set(count 1050)
+    set(file "${WORK}/oriented_point_set.ply")
+    set(min_outward 0.999)
+  else()
+    set(args "${kitten}" "${WORK}/kitten.ply")
+    set(count 5210)
+    set(file "${WORK}/kitten.ply")
+    set(min_outward 0.9)
+  endif()
+  example_ok(ARGS ${args} EXPECT "0 points could not be oriented\n" "${count} points oriented, [0-9]+ with a non-zero vote\n")
+  string(REGEX MATCH "([0-9]+) with a non-zero vote" _ "${out}")
+  set(voted ${CMAKE_MATCH_1})
+  # About half the points or more are seen with only one of P and S.
+  math(EXPR at_least "${count} * 3 / 10")
+  if(voted LESS at_least)
+    message(FATAL_ERROR "only ${voted} of ${count} points have a non-zero vote")
+  endif()
+  check(points "${file}" ${count} --min-outward ${min_outward} --confidence ${voted})
+
+elseif(CASE MATCHES "^orient_and_reconstruct_example\\.")
+  if(CASE MATCHES "default$")
+    set(args)
+    set(points "${kitten}")
+    set(count 5210)
+    set(mesh "${WORK}/reconstructed.off")
+  else()
+    set(args "${sphere}" "${WORK}/sphere.ply")
+    set(points "${sphere}")
+    set(count 1050)
+    set(mesh "${WORK}/sphere.ply")
+  endif()
+  example_ok(ARGS ${args} EXPECT "${count} points oriented\n" "Reconstructed a mesh of [0-9]+ vertices and [0-9]+ faces\n")
+  string(REGEX MATCH "and ([0-9]+) faces" _ "${out}")
+  check(mesh "${mesh}" "${points}" --faces ${CMAKE_MATCH_1} --max-distance 0.05)
+  if(CMAKE_MATCH_1 LESS 200)
+    message(FATAL_ERROR "a mesh of ${CMAKE_MATCH_1} faces only")
+  endif()
+
+elseif(CASE MATCHES "^compare_with_mst_example\\.")
+  if(CASE MATCHES "default$")
+    set(args)
+    set(count 5210)
+  else()
+    set(args "${sphere}")
+    set(count 1050)
+  endif()
+  set(time "[0-9]+(\\.[0-9]+)?(e-?[0-9]+)? s\n")
+  example_ok(ARGS ${args}
+             EXPECT "orient_by_contraction_visibility: ${count} oriented in ${time}"
+                    "mst_orient_normals: +${count} oriented in ${time}"
+                    "The orienters disagree on [0-9]+ of ${count} points\n")
+  # On these clean closed scans both orient every normal outwards.
+  string(REGEX MATCH "disagree on ([0-9]+) of" _ "${out}")
+  math(EXPR at_most "${count} / 100")
+  if(CMAKE_MATCH_1 GREATER at_most)
+    message(FATAL_ERROR "the orienters disagree on ${CMAKE_MATCH_1} points, more than 1 %")
+  endif()
+
+elseif(CASE STREQUAL "custom_property_maps_example.default")
+  example_ok(EXPECT "0 samples could not be oriented\n" "[0-9]+ of 2000 normals point outwards\n")
+  string(REGEX MATCH "([0-9]+) of 2000 normals" _ "${out}")
+  if(CMAKE_MATCH_1 LESS 1990)
+    message(FATAL_ERROR "only ${CMAKE_MATCH_1} of 2000 normals point outwards")
+  endif()
+
+else()
+  message(FATAL_ERROR "unknown case ${CASE}")
+endif()

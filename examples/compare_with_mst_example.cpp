@@ -7,9 +7,10 @@
 #include <CGAL/Real_timer.h>
 #include <CGAL/IO/read_points.h>
 
+#include <iostream>
+#include <iterator>
 #include <tuple>
 #include <vector>
-#include <iostream>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;

@@ -6,8 +6,10 @@
 
 #include <boost/property_map/function_property_map.hpp>
 
-#include <vector>
+#include <cmath>
 #include <iostream>
+#include <iterator>
+#include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
 typedef Kernel::Point_3 Point;

@@ -8,7 +8,8 @@
 
 #include <utility> // defines std::pair
 #include <list>
-#include <fstream>
+#include <iterator>
+#include <iostream>
 
 // Types
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;

@@ -19,3 +19,8 @@ add_test(NAME test_ground_truth COMMAND test_ground_truth)
 
 # The command-line tool orient_points, run on small files.
 include(${PROJECT_SOURCE_DIR}/examples/orient_points_tests.cmake)
+
+# The *_example programs, run on small files and their output checked.
+include(${PROJECT_SOURCE_DIR}/examples/examples_tests.cmake)
+# Any point container and kernel; a missing normal map is a readable compile error.
+include(${CMAKE_CURRENT_SOURCE_DIR}/containers_tests.cmake)

@@ -31,7 +31,9 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     add_test(NAME compile_fail.${_case}
       COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONFIG=$<CONFIG>
               -DBUILD_TARGET=compile_fail_${_case} -P ${CMAKE_CURRENT_LIST_FILE})
-    set_tests_properties(compile_fail.${_case} PROPERTIES TIMEOUT 600 LABELS compile_fail)
+    # One build at a time in the build folder, whatever ctest -j says.
+    set_tests_properties(compile_fail.${_case} PROPERTIES TIMEOUT 600 LABELS compile_fail
+                         RESOURCE_LOCK build_folder)
   endforeach()
   return()
 endif()

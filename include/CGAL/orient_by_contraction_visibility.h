@@ -484,8 +484,26 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
   });
 }
 
-/// Same as above with the point and normal maps given as arguments, as in
-/// CGAL's older interfaces.
+/**
+   \ingroup PkgOrientByContractionVisibility
+
+   Same as `orient_by_contraction_visibility(points, np)` with the point and
+   normal maps given as arguments, as in CGAL's older interfaces:
+   `np.point_map(point_map).normal_map(normal_map)`.
+
+   \tparam ConcurrencyTag `CGAL::Sequential_tag` or `CGAL::Parallel_tag`.
+   \tparam PointRange a model of `Range` with bidirectional iterators.
+   \tparam PointMap a model of `ReadablePropertyMap` with value type `geom_traits::Point_3`.
+   \tparam NormalMap a model of `ReadWritePropertyMap` with value type `geom_traits::Vector_3`.
+   \tparam NamedParameters a sequence of named parameters.
+
+   \param points the input points, reordered as by the overload above.
+   \param point_map the positions of the points.
+   \param normal_map the unoriented normals, written with the oriented ones.
+   \param np the other named parameters of the overload above.
+
+   \return as the overload above.
+*/
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename PointRange, typename PointMap, typename NormalMap,
           typename NamedParameters = parameters::Default_named_parameters>

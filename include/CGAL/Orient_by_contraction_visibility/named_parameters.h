@@ -66,8 +66,11 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
 
 namespace parameters {
 
+/// \ingroup PkgOrientByContractionVisibility
 /// Starts a parameter chain that accepts this package's parameters after
 /// CGAL's: `orientation_parameters().point_map(pm).viewpoints(v)`.
+/// \return an empty chain of named parameters, which holds CGAL's named
+/// parameters and this package's as member functions.
 inline Orientation_named_parameters<bool, internal_np::all_default_t>
 orientation_parameters()
 {

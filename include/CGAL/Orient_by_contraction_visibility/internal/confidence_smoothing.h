@@ -50,15 +50,10 @@ bool smooth_normals(Solver& solver, const std::vector<Vector>& target, const std
 {
   std::vector<double> squared(weights.size());
   std::transform(weights.begin(), weights.end(), squared.begin(), [](double w) { return w * w; });
-  Eigen::MatrixX3d b(Eigen::Index(target.size()), 3);
-  for (std::size_t i = 0; i < target.size(); ++i)
-    b.row(Eigen::Index(i)) << target[i].x(), target[i].y(), target[i].z();
   Eigen::MatrixX3d x;
-  if (!solver.solve(squared, b, x))
+  if (!solver.solve(squared, to_rows(target), x))
     return false;
-  smoothed.resize(target.size());
-  for (std::size_t i = 0; i < target.size(); ++i)
-    smoothed[i] = Vector(x(Eigen::Index(i), 0), x(Eigen::Index(i), 1), x(Eigen::Index(i), 2));
+  smoothed = from_rows<Vector>(x);
   return true;
 }
 

@@ -22,15 +22,10 @@ bool contract_points(Solver& solver, const std::vector<Point>& points,
 {
   const double ratio = attraction_weight / contraction_weight;
   const std::vector<double> diagonal(points.size(), ratio * ratio);
-  Eigen::MatrixX3d x(Eigen::Index(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    x.row(Eigen::Index(i)) << points[i].x(), points[i].y(), points[i].z();
   Eigen::MatrixX3d shrunk;
-  if (!solver.solve(diagonal, x, shrunk))
+  if (!solver.solve(diagonal, to_rows(points), shrunk))
     return false;
-  contracted.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    contracted[i] = Point(shrunk(Eigen::Index(i), 0), shrunk(Eigen::Index(i), 1), shrunk(Eigen::Index(i), 2));
+  contracted = from_rows<Point>(shrunk);
   return true;
 }
 

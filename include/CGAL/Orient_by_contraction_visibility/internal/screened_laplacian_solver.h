@@ -21,6 +21,26 @@ namespace CGAL {
 namespace Orient_by_contraction_visibility {
 namespace internal {
 
+/// Points or vectors as the rows of an n x 3 matrix, and back.
+template <typename Point_or_vector>
+Eigen::MatrixX3d to_rows(const std::vector<Point_or_vector>& items)
+{
+  Eigen::MatrixX3d rows(Eigen::Index(items.size()), 3);
+  for (std::size_t i = 0; i < items.size(); ++i)
+    rows.row(Eigen::Index(i)) << items[i].x(), items[i].y(), items[i].z();
+  return rows;
+}
+
+template <typename Point_or_vector>
+std::vector<Point_or_vector> from_rows(const Eigen::MatrixX3d& rows)
+{
+  std::vector<Point_or_vector> items;
+  items.reserve(std::size_t(rows.rows()));
+  for (Eigen::Index i = 0; i < rows.rows(); ++i)
+    items.emplace_back(rows(i, 0), rows(i, 1), rows(i, 2));
+  return items;
+}
+
 template <typename T>
 struct Is_eigen_solver_traits : std::false_type {};
 template <typename EigenSolver>

@@ -12,3 +12,9 @@ add_executable(parameter_sweep parameter_sweep.cpp)
 target_link_libraries(parameter_sweep PRIVATE CGAL::Orient_by_contraction_visibility)
 target_include_directories(parameter_sweep PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
 target_compile_definitions(parameter_sweep PRIVATE CGAL_DATA_DIR="${CGAL_DATA_DIR}")
+
+# The method's stages as point files, for the manual's figures.
+add_executable(method_stages method_stages.cpp)
+target_link_libraries(method_stages PRIVATE CGAL::Orient_by_contraction_visibility)
+target_include_directories(method_stages PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+target_compile_definitions(method_stages PRIVATE CGAL_DATA_DIR="${CGAL_DATA_DIR}")

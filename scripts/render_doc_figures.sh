@@ -8,7 +8,7 @@ build=${1:-build}
 
 bash scripts/install_dependencies.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" --target orient_points --parallel 2
+cmake --build "$build" --target orient_points method_stages --parallel 2
 
 scan="$build/cgal_data/data/points_3/kitten.xyz"
 tool="$build/bin/orient_points"
@@ -21,5 +21,12 @@ mkdir -p "$work" doc/images
 "$tool" "$scan" -o "$work/mst.ply" --method mst --quiet --render doc/images/kitten_mst.png
 # The package description's picture.
 "$tool" "$scan" -o "$work/cv.ply" --quiet --size 260x260 --render doc/images/kitten_contraction_visibility_small.png
+
+# Figure "stages" (the paper's Fig. 2): CGAL's man model, 30,000 points, PCA normals.
+"$build/bin/method_stages" man 30000 0 "$work"
+for stage in input contracted voted first_smoothing output; do
+  "$tool" "$work/stage_$stage.pwn" -o "$work/rendered_$stage.ply" --normals input --method none --quiet \
+    --size 300x360 --view 0,-1,0.2 --up 0,0,1 --render "doc/images/stages_$stage.png"
+done
 
 echo "Pictures in $(pwd)/doc/images"

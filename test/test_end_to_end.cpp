@@ -157,3 +157,33 @@ TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
     EXPECT_EQ(calls, cancel_at);
   }
 }
+
+TEST(StageObserver, SeesEveryStageInOrderAndTheOutputIsTheResult)
+{
+  const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 12);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  std::vector<std::string> stages;
+  std::vector<Vector_3> observed_output;
+  std::size_t contracted_moved = 0;
+  std::vector<Point_3> observed_input;
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(
+    s.points, normals, nullptr,
+    CGAL::parameters::stage_observer(CGAL::Orient_by_contraction_visibility::internal::Stage_observer(
+      [&](const char* stage, const std::vector<Point_3>& where, const std::vector<Vector_3>& n) {
+        stages.push_back(stage);
+        EXPECT_EQ(where.size(), s.points.size());
+        EXPECT_EQ(n.size(), s.points.size());
+        if (stages.back() == "input")
+          observed_input = where;
+        if (stages.back() == "contracted")
+          for (std::size_t i = 0; i < where.size() && i < observed_input.size(); ++i)
+            contracted_moved += where[i] != observed_input[i];
+        if (stages.back() == "output")
+          observed_output = n;
+      })));
+  EXPECT_EQ(stages, (std::vector<std::string>{"input", "contracted", "voted", "first smoothing", "output"}));
+  EXPECT_GT(contracted_moved, s.points.size() / 2) << "the contracted points are reported, not the input";
+  ASSERT_EQ(observed_output.size(), oriented.size());
+  for (std::size_t i = 0; i < oriented.size(); ++i)
+    EXPECT_GT(observed_output[i] * oriented[i], 0.);
+}

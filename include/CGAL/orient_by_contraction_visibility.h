@@ -102,6 +102,13 @@ void put_confidence(const ConfidenceMap& confidence_map, Key& key, int vote)
 template <typename Key>
 void put_confidence(internal_np::Param_not_found, Key&, int) {}
 
+/// Receives the intermediate results of the method (for figures and
+/// debugging): a stage name ("input", "contracted", "voted", "first
+/// smoothing", "output"), points in the normalized frame (the contracted ones
+/// for "contracted") and the normals at that stage. "first smoothing" is
+/// reported for the first confidence weight scale only.
+typedef std::function<void(const char*, const std::vector<Point>&, const std::vector<Vector>&)> Stage_observer;
+
 /// Progress of the stages, as shares of a typical run's time.
 struct Progress
 {
@@ -119,8 +126,13 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
                        const double* contraction_weight, const std::vector<Point>& viewpoints,
                        double hpr_radius_exponent, const std::vector<double>& confidence_weight_scales,
                        const SolverTraits& solver_traits, const Progress& progress,
-                       std::vector<Vector>& oriented, std::vector<int>& votes)
+                       const Stage_observer& observe, std::vector<Vector>& oriented, std::vector<int>& votes)
 {
+  const auto report = [&](const char* stage, const std::vector<Point>& where, const std::vector<Vector>& normals) {
+    if (observe)
+      observe(stage, where, normals);
+  };
+  report("input", points, input_normals);
   // Neighbourhoods with the tangential-favoured filter (eq. 3) and their Laplacian.
   const Neighborhoods neighborhoods =
     tangential_neighborhoods<ConcurrencyTag>(points, input_normals, number_of_neighbors);
@@ -137,6 +149,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   if (neighborhoods.mean_extent > 0. && std::isfinite(w_l) && w_l > 0.)
     if (!contract_points(solver, points, w_l, attraction_weight, contracted))
       contracted = points;
+  report("contracted", contracted, input_normals);
   if (!progress.report(contraction_done))
     return false;
 
@@ -148,6 +161,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, views_done, votes))
     return false;
   const std::vector<Vector> voted = orient_by_votes(input_normals, points, contracted, votes);
+  report("voted", points, voted);
 
   // For each scale of the confidence weights: the visibility-confidence-
   // weighted smoothing (eq. 4), the majority-determined smoothing (eq. 5) and
@@ -170,6 +184,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     if (!smooth_normals(solver, voted, weights, smoothed))
       smoothed = voted;
     const std::vector<Vector> consistent = flip(input_normals, smoothed);
+    if (s == 0)
+      report("first smoothing", points, consistent);
     std::vector<Vector> majority_smoothed;
     if (!smooth_normals(solver, consistent,
                         majority_confidences(neighborhoods.graph, consistent, component, number_of_components,
@@ -186,6 +202,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     if (!progress.report(voting_done + (1. - voting_done) * double(s + 1) / double(confidence_weight_scales.size() + 1)))
       return false;
   }
+  report("output", points, oriented);
   return true;
 }
 
@@ -335,6 +352,15 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamType{`std::function<bool(double)>`}
        \cgalParamDefault{none}
      \cgalParamNEnd
+     \cgalParamNBegin{stage_observer}
+       \cgalParamDescription{called with each stage's intermediate result, for figures and
+                             debugging: the stage name ("input", "contracted", "voted",
+                             "first smoothing", "output"), the points in the normalized frame
+                             (the contracted points for "contracted") and the normals then}
+       \cgalParamType{`std::function<void(const char*, const std::vector<Epick::Point_3>&,
+                      const std::vector<Epick::Vector_3>&)>`}
+       \cgalParamDefault{none}
+     \cgalParamNEnd
      \cgalParamNBegin{geom_traits}
        \cgalParamDescription{an instance of a geometric traits class}
        \cgalParamType{a model of `Kernel`}
@@ -407,6 +433,8 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     choose_parameter(parameters::get_parameter_reference(np, internal_np::sparse_linear_solver), default_solver);
   const oriented::internal::Progress progress{
     choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>())};
+  const oriented::internal::Stage_observer observe =
+    choose_parameter(get_parameter(np, internal_np::stage_observer), oriented::internal::Stage_observer());
 
   // Read the orientable points, in range order.
   std::vector<std::array<double, 3> > coordinates;
@@ -449,7 +477,7 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     if (!oriented::internal::orient_normalized<ConcurrencyTag>(
           normalized, unique_normals, std::size_t(k), attraction_weight, oriented::Defaults::contraction_factor,
           has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
-          confidence_weight_scales, solver_traits, progress, unique_oriented, unique_votes))
+          confidence_weight_scales, solver_traits, progress, observe, unique_oriented, unique_votes))
       return points.begin();
     std::vector<Vector> representative_oriented(coordinates.size());
     votes.resize(coordinates.size());

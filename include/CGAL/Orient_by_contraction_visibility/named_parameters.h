@@ -32,6 +32,7 @@ enum viewpoints_t { viewpoints };
 enum hpr_radius_exponent_t { hpr_radius_exponent };
 enum confidence_map_t { confidence_map };
 enum confidence_weight_scales_t { confidence_weight_scales };
+enum stage_observer_t { stage_observer };
 
 } // namespace internal_np
 
@@ -61,6 +62,7 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(hpr_radius_exponent_t, hpr_radius_exponent, hpr_radius_exponent)
   CGAL_add_named_parameter(confidence_map_t, confidence_map, confidence_map)
   CGAL_add_named_parameter(confidence_weight_scales_t, confidence_weight_scales, confidence_weight_scales)
+  CGAL_add_named_parameter(stage_observer_t, stage_observer, stage_observer)
 #undef CGAL_add_named_parameter
 };
 
@@ -90,6 +92,7 @@ CGAL_add_orientation_parameter(viewpoints_t, viewpoints)
 CGAL_add_orientation_parameter(hpr_radius_exponent_t, hpr_radius_exponent)
 CGAL_add_orientation_parameter(confidence_map_t, confidence_map)
 CGAL_add_orientation_parameter(confidence_weight_scales_t, confidence_weight_scales)
+CGAL_add_orientation_parameter(stage_observer_t, stage_observer)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

@@ -9,6 +9,15 @@ endif()
 # Every program (examples, tools, tests, benchmarks) lands in build/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Sanitized builds (scripts/test.sh makes one): every report is fatal, none suppressed.
+option(ORIENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ORIENT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The libFuzzer target (test/fuzz), with clang.
+option(ORIENT_FUZZ "Build the libFuzzer target fuzz_orient_points_input (needs clang)" OFF)
+
 # CGAL's config declares BUILD_TESTING OFF before include(CTest) would: say ON first.
 option(BUILD_TESTING "Build the tests" ON)
 find_package(CGAL 5.5 REQUIRED)

@@ -15,8 +15,6 @@
 // the reconstruction nor drawn.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Point_set_3.h>
-#include <CGAL/Point_set_3/IO.h>
 #include <CGAL/IO/write_ply_points.h>
 #include <CGAL/IO/write_xyz_points.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -33,6 +31,7 @@
 
 #include "orient_points/options.h"
 #include "orient_points/progress.h"
+#include "orient_points/read_input.h"
 #include "orient_points/render.h"
 #include "orient_points/staged_files.h"
 
@@ -51,12 +50,14 @@
 
 namespace op = orient_points;
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
-typedef Kernel::Point_3 Point;
-typedef Kernel::Vector_3 Vector;
-
-// One point: position, normal, index in INPUT, visibility vote.
-typedef std::tuple<Point, Vector, std::size_t, int> Entry;
+using op::Kernel;
+using op::Point;
+using op::Vector;
+using op::Entry;
+using op::check_input_file;
+using op::internal::affine_dimension;
+using op::internal::first_line;
+using op::internal::one_line;
 typedef CGAL::Nth_of_tuple_property_map<0, Entry> Point_map;
 typedef CGAL::Nth_of_tuple_property_map<1, Entry> Normal_map;
 typedef CGAL::Nth_of_tuple_property_map<3, Entry> Confidence_map;
@@ -77,34 +78,12 @@ struct Vote_map
 
 namespace {
 
-bool finite(const Point& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
-
 bool usable_normal(const Vector& n)
 {
   return std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z()) && n.squared_length() > 0.;
 }
 
 Vector unit(const Vector& n) { return n / std::sqrt(n.squared_length()); }
-
-std::string one_line(std::string s)
-{
-  for(char& c : s)
-    if(c == '\n' || c == '\r')
-      c = ' ';
-  while(!s.empty() && s.back() == ' ')
-    s.pop_back();
-  return s;
-}
-
-std::string first_line(const std::string& s)
-{
-  std::istringstream is(s);
-  std::string line;
-  while(std::getline(is, line))
-    if(!one_line(line).empty())
-      return one_line(line);
-  return std::string();
-}
 
 std::string format_seconds(double s)
 {
@@ -143,21 +122,6 @@ struct Log
       lines += "note: " + text + "\n";
   }
 };
-
-void check_input_file(const std::string& path)
-{
-  struct stat st;
-  if(::stat(path.c_str(), &st) != 0)
-    throw op::Error("cannot read INPUT '" + path + "': " + std::strerror(errno));
-  if(S_ISDIR(st.st_mode))
-    throw op::Error("cannot read INPUT '" + path + "': it is a folder");
-  std::ifstream is(path, std::ios::binary);
-  if(!is)
-    throw op::Error("cannot read INPUT '" + path + "': " + std::strerror(errno));
-  const std::string e = op::internal::lower_extension(path);
-  if(e != "xyz" && e != "pwn" && e != "ply" && e != "off")
-    throw op::Error("INPUT '" + path + "' must end in .xyz, .pwn, .ply or .off");
-}
 
 std::vector<Point> viewcube(std::size_t count)
 {
@@ -311,26 +275,6 @@ std::vector<double> splat_radii(const std::vector<op::Vec3>& points)
   return radii;
 }
 
-/// 0 when all points coincide, 1 when they are collinear, 2 coplanar, 3
-/// otherwise (exact predicates).
-int affine_dimension(const std::vector<Point>& points)
-{
-  if(points.empty())
-    return -1;
-  const Point& p0 = points[0];
-  auto i1 = std::find_if(points.begin(), points.end(), [&](const Point& p) { return p != p0; });
-  if(i1 == points.end())
-    return 0;
-  const Point& p1 = *i1;
-  auto i2 = std::find_if(points.begin(), points.end(), [&](const Point& p) { return !CGAL::collinear(p0, p1, p); });
-  if(i2 == points.end())
-    return 1;
-  const Point& p2 = *i2;
-  auto i3 = std::find_if(points.begin(), points.end(),
-                         [&](const Point& p) { return CGAL::orientation(p0, p1, p2, p) != CGAL::COPLANAR; });
-  return i3 == points.end() ? 2 : 3;
-}
-
 /// CGAL::poisson_surface_reconstruction_delaunay() of CGAL 5.5 with its
 /// default parameters, plus the check it lacks: when the surface mesher
 /// finds no facet, CGAL's facets_in_complex_2_to_triangle_mesh() reads an
@@ -392,52 +336,14 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
   // read
   current_stage = "reading INPUT";
   Stopwatch watch;
-  CGAL::Point_set_3<Point, Vector> file_points;
-  chatter.str("");
-  if(!CGAL::IO::read_point_set(o.input, file_points))
-  {
-    const std::string why = first_line(chatter.str());
-    throw op::Error("cannot read INPUT '" + o.input + "': not a valid " +
-                    op::internal::lower_extension(o.input) + " point file" + (why.empty() ? "" : " (" + why + ")"));
-  }
-  if(file_points.size() == 0)
-    throw op::Error("INPUT '" + o.input + "' holds no point");
-  const bool file_has_normals = file_points.has_normal_map();
+  op::Input_points input = op::read_input(o.input, chatter);
+  const bool file_has_normals = input.has_normals;
   if(o.normals == op::Normals::input && !file_has_normals)
     throw op::Error("INPUT '" + o.input + "' has no normals (--normals input needs them)");
-  const std::size_t n = file_points.size();
-  {
-    // All points equal or on a line: no surface, no normal (and CGAL's jet
-    // fitting crashes on coincident points).
-    std::vector<Point> finite_points;
-    finite_points.reserve(n);
-    for(auto it = file_points.begin(); it != file_points.end(); ++it)
-      if(finite(file_points.point(*it)))
-        finite_points.push_back(file_points.point(*it));
-    const int dimension = affine_dimension(finite_points);
-    if(dimension == 0 || dimension == 1)
-      throw op::Error("the points of INPUT '" + o.input + "' are " +
-                      (dimension == 0 ? std::string("all equal") : std::string("on a line")) +
-                      ": they span no surface to orient");
-  }
-
-  // Points with finite coordinates go to `work`; the others are kept aside.
-  std::vector<Entry> work;
-  std::vector<Entry> non_finite;
-  work.reserve(n);
-  {
-    std::size_t index = 0;
-    for(auto it = file_points.begin(); it != file_points.end(); ++it, ++index)
-    {
-      const Point& p = file_points.point(*it);
-      const Vector nv = file_points.has_normal_map() ? file_points.normal(*it) : CGAL::NULL_VECTOR;
-      if(finite(p))
-        work.emplace_back(p, nv, index, 0);
-      else
-        non_finite.emplace_back(p, CGAL::NULL_VECTOR, index, 0);
-    }
-  }
-  file_points.clear();
+  const std::size_t n = input.size;
+  // Points with finite coordinates are the work; the others are kept aside.
+  std::vector<Entry> work = std::move(input.finite);
+  std::vector<Entry> non_finite = std::move(input.non_finite);
   log.stage("read", watch.seconds(),
             std::to_string(n) + " points " + (file_has_normals ? "with" : "without") + " normals from " + o.input +
               (non_finite.empty() ? std::string() : ", " + std::to_string(non_finite.size()) +

@@ -29,7 +29,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     summary quiet help
     # Errors: exit status 1, one line on stderr, nothing written.
     error_no_arguments error_missing_input error_input_is_folder error_empty_input error_garbage_xyz
-    error_garbage_ply error_truncated_ply error_input_extension error_unknown_option error_missing_output
+    error_garbage_ply error_truncated_ply error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_unknown_option error_missing_output
     error_output_extension error_output_folder_missing error_two_inputs error_missing_value
     error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
     error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
@@ -328,6 +328,16 @@ elseif(CASE MATCHES "^error_")
     file(WRITE "${WORK}/garbage.ply" "ply\nformat nonsense 7\nelement vertex 3\nend_header\n%%&&!!")
     set(args "${WORK}/garbage.ply" ${targets})
     set(expect "cannot read INPUT")
+  elseif(name STREQUAL "ply_property_before_element")
+    # Found by the fuzzer: CGAL 5.5's reader crashes on this header.
+    file(WRITE "${WORK}/no_element.ply" "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n")
+    set(args "${WORK}/no_element.ply" ${targets})
+    set(expect "a property before any element")
+  elseif(name STREQUAL "ply_mixed_coordinate_types")
+    # Found by the fuzzer: CGAL 5.5's reader crashes on this header too.
+    file(WRITE "${WORK}/mixed.ply" "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty uchar y\nproperty float z\nend_header\n0 0 0\n")
+    set(args "${WORK}/mixed.ply" ${targets})
+    set(expect "must all be float or all double")
   elseif(name STREQUAL "truncated_ply")
     sphere(whole.ply 1500 --normals outward --ascii)
     file(READ "${WORK}/whole.ply" whole)

@@ -3,7 +3,8 @@
 # not installed yet. Usage: scripts/install_dependencies.sh [extra packages...]
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libtbb-dev libcgal-demo libpng-dev libgtest-dev gnuplot-nox "$@")
+          libtbb-dev libcgal-demo libpng-dev libgtest-dev gnuplot-nox
+          clang libclang-rt-14-dev "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

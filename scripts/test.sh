@@ -1,10 +1,44 @@
 #!/usr/bin/env bash
-# Sets up a fresh machine, builds everything in Release and runs the whole test
-# suite with ctest. Usage: scripts/test.sh [build folder, default: build]
+# Sets up a fresh machine and runs the whole test suite:
+#   1. everything built in Release, every ctest case;
+#   2. the orienter's tests (stages, bad and hostile input, properties, the
+#      small end-to-end cases, the fuzz corpus) built with AddressSanitizer and
+#      UndefinedBehaviorSanitizer, every report fatal;
+#   3. the libFuzzer target on the seed corpus and regressions, for a bounded
+#      number of inputs (FUZZ_RUNS, default 4000; seed FUZZ_SEED, default 1,
+#      so that a run is reproducible), failing on any crash, hang or report.
+# Usage: scripts/test.sh [build folder, default: build]; steps 2 and 3 build
+# into <build folder>-sanitize and <build folder>-fuzz.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
+jobs=$(nproc)
 bash scripts/install_dependencies.sh
+
+echo "== 1/3: Release build, all tests"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON
-cmake --build "$build" --parallel "$(nproc)"
+cmake --build "$build" --parallel "$jobs"
 ctest --test-dir "$build" --output-on-failure --timeout 1500
+
+echo "== 2/3: the orienter's tests under AddressSanitizer and UndefinedBehaviorSanitizer"
+sanitized="$build-sanitize"
+cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DORIENT_SANITIZE=ON
+cmake --build "$sanitized" --parallel "$jobs" \
+  --target test_stages test_bad_input test_properties test_end_to_end fuzz_replay
+# The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same code.
+ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$sanitized" --output-on-failure --timeout 1500 -L orienter -E '^Data/'
+
+echo "== 3/3: fuzzing orient_points' reader and the orienter"
+fuzz="$build-fuzz"
+cmake -S . -B "$fuzz" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON \
+  -DORIENT_FUZZ=ON
+cmake --build "$fuzz" --parallel "$jobs" --target fuzz_orient_points_input
+rm -rf "$fuzz/corpus" "$fuzz/artifacts"
+mkdir -p "$fuzz/corpus" "$fuzz/artifacts"
+# New inputs go to the scratch corpus (the first folder); a crash lands in
+# artifacts/: copy it to test/fuzz/regressions/ once fixed.
+UBSAN_OPTIONS=print_stacktrace=1 "$fuzz/bin/fuzz_orient_points_input" \
+  -seed="${FUZZ_SEED:-1}" -runs="${FUZZ_RUNS:-4000}" -max_total_time=300 -timeout=30 -max_len=4096 \
+  -rss_limit_mb=2048 -artifact_prefix="$fuzz/artifacts/" -print_final_stats=1 \
+  "$fuzz/corpus" test/fuzz/corpus test/fuzz/regressions

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 using ground_truth::Point_3;
 using ground_truth::Vector_3;
@@ -209,4 +210,115 @@ TEST(BadInput, MoreNeighboursThanPoints)
   EXPECT_EQ(unoriented, 0u);
   for (const Vector_3& n : oriented)
     EXPECT_TRUE(is_unit(n));
+}
+
+// Hostile inputs: each gets its documented outcome (README, "Bad input").
+
+TEST(Hostile, AMillionCopiesOfOnePointAreOrientedAlike)
+{
+  std::vector<Indexed_point> data;
+  data.reserve(1000000);
+  for (std::size_t i = 0; i < 1000000; ++i)
+    data.emplace_back(Point_3(1, 2, 3), Vector_3(0, 0, i % 3 ? 2. : -1.), i);
+  const auto first_unoriented = orient(data);
+  EXPECT_EQ(first_unoriented, data.end());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < data.size(); ++i)
+    differ += !(std::get<1>(data[i]) == std::get<1>(data[0])) || std::get<2>(data[i]) != i;
+  EXPECT_EQ(differ, 0u) << "every copy gets the first copy's orientation, in input order";
+  EXPECT_TRUE(is_unit(std::get<1>(data[0])));
+}
+
+TEST(Hostile, TwoParallelPlanesCloserThanTheSamplingAreOneSheet)
+{
+  // Closer than any neighbour distance, the planes are one sheet to the method:
+  // all normals come out on one side.
+  std::mt19937 random(21);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<Point_3> points;
+  std::vector<Vector_3> normals;
+  for (int i = 0; i < 4000; ++i)
+  {
+    points.emplace_back(unit(random), unit(random), i % 2 ? 1e-9 : 0.);
+    normals.emplace_back(0, 0, random() % 2 ? 1. : -1.);
+  }
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
+  EXPECT_EQ(unoriented, 0u);
+  for (const Vector_3& n : oriented)
+    EXPECT_EQ(n, oriented.front());
+}
+
+TEST(Hostile, ThreePointsAreOrientedAlike)
+{
+  std::vector<Indexed_point> data = {Indexed_point(Point_3(0, 0, 0), Vector_3(0, 0, 1), 0),
+                                     Indexed_point(Point_3(1, 0, 0), Vector_3(0, 0, -1), 1),
+                                     Indexed_point(Point_3(0, 1, 0), Vector_3(0, 0, 3), 2)};
+  EXPECT_EQ(orient(data), data.end());
+  for (const Indexed_point& p : data)
+    EXPECT_EQ(std::get<1>(p), std::get<1>(data[0])) << "a plane of three points: one side";
+  EXPECT_TRUE(is_unit(std::get<1>(data[0])));
+}
+
+TEST(Hostile, HugeAndTinyCoordinatesGiveTheSameOrientation)
+{
+  const shapes::Sample s = shapes::sphere(4000, Point_3(0, 0, 0), 1., 22);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  const std::vector<Vector_3> unit_sphere = orienters::contraction_visibility(s.points, normals);
+  for (double scale : {1e300, 1e-300})
+  {
+    std::vector<Point_3> scaled;
+    for (const Point_3& p : s.points)
+      scaled.push_back(Point_3(scale * p.x(), scale * p.y(), scale * p.z()));
+    std::size_t unoriented = 1;
+    const std::vector<Vector_3> oriented = orienters::contraction_visibility(scaled, normals, &unoriented);
+    EXPECT_EQ(unoriented, 0u) << scale;
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < oriented.size(); ++i)
+      same += oriented[i] * unit_sphere[i] > 0.;
+    EXPECT_EQ(same, oriented.size()) << scale;
+  }
+}
+
+TEST(Hostile, NaNInEveryNormalLeavesEverythingUnoriented)
+{
+  const shapes::Sample s = shapes::sphere(500, Point_3(0, 0, 0), 1., 23);
+  std::vector<Indexed_point> data =
+    orienters::indexed(s.points, std::vector<Vector_3>(s.points.size(), Vector_3(not_a_number, 0, 0)));
+  EXPECT_EQ(orient(data), data.begin());
+  for (std::size_t i = 0; i < data.size(); ++i)
+  {
+    EXPECT_EQ(std::get<2>(data[i]), i);
+    EXPECT_TRUE(std::isnan(std::get<1>(data[i]).x()));
+  }
+}
+
+TEST(Hostile, ViewpointsInsideTheShapeOrOnAPointStillOrientEveryPoint)
+{
+  // From inside, visibility says nothing about the outside: every point is
+  // still oriented (unit normal, one of its two signs) and the result is
+  // consistent, facing the viewpoint or away from it.
+  const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 24);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  // In the normalized frame: the centre of the bounding box, a point inside
+  // and exactly the place of the first sample.
+  namespace internal = CGAL::Orient_by_contraction_visibility::internal;
+  std::vector<std::array<double, 3> > coordinates;
+  for (const Point_3& p : s.points)
+    coordinates.push_back({{p.x(), p.y(), p.z()}});
+  const Point_3 first_sample =
+    internal::normalized_frame(coordinates).to_normalized(s.points[0].x(), s.points[0].y(), s.points[0].z());
+  for (const Point_3& viewpoint : {Point_3(0, 0, 0), Point_3(0.1, -0.2, 0.1), first_sample})
+  {
+    std::size_t unoriented = 1;
+    const std::vector<Vector_3> oriented = orienters::contraction_visibility(
+      s.points, normals, &unoriented, CGAL::parameters::viewpoints(std::vector<Point_3>{viewpoint}));
+    EXPECT_EQ(unoriented, 0u) << viewpoint;
+    for (std::size_t i = 0; i < oriented.size(); ++i)
+    {
+      EXPECT_TRUE(is_unit(oriented[i]));
+      EXPECT_NEAR(std::abs(oriented[i] * normals[i]), 1., 1e-9);
+    }
+    EXPECT_GE(ground_truth::consistent_share(oriented, s.true_normals), 0.99) << viewpoint;
+  }
 }

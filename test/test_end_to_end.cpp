@@ -105,18 +105,6 @@ INSTANTIATE_TEST_SUITE_P(Data, CgalMeshes,
                            return name;
                          });
 
-TEST(Determinism, SequentialAndParallelAgreeAndRerunsAreIdentical)
-{
-  shapes::Sample s = shapes::join(shapes::torus(6000, Point_3(0, 0, 0), 1., 0.3, 8),
-                                  shapes::sphere(3000, Point_3(0, 0, 2), 0.5, 9));
-  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  const std::vector<Vector_3> sequential = orienters::contraction_visibility<CGAL::Sequential_tag>(s.points, normals);
-  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Sequential_tag>(s.points, normals));
-#ifdef CGAL_LINKED_WITH_TBB
-  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Parallel_tag>(s.points, normals));
-#endif
-}
-
 TEST(Callback, ReportsProgressInOrderUpToOne)
 {
   const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 10);

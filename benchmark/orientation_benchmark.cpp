@@ -1,28 +1,42 @@
-// Benchmark of CGAL::orient_by_contraction_visibility against CGAL::mst_orient_normals.
+// Benchmark of CGAL::orient_by_contraction_visibility against CGAL::mst_orient_normals and, when
+// Debian's python3-open3d is installed, Open3D's PointCloud.orient_normals_consistent_tangent_plane.
 //
 // Points are sampled on CGAL's meshes with their true normals, damaged (noise, uneven density,
 // holes, sparsity, nearby sheets), given unoriented PCA or jet normals (k = 18), and the very same
-// normals are oriented by both methods. Reported: share of outward normals, share consistent up
+// normals are oriented by every method. Reported: share of outward normals, share consistent up
 // to one global sign, orientation time, peak memory, the distance to the true mesh of a Poisson
-// reconstruction from each result, and time and memory against the number of points.
+// reconstruction from each result, time and memory against the number of points, and pictures
+// of a few cases.
 //
 // Isolation: each orientation (and each Poisson reconstruction) runs in a fresh process, this
 // program re-executed as `orientation_benchmark --child TASK IN OUT`. The child reads its input,
 // releases free heap pages (malloc_trim), resets its peak resident set size by writing "5" to
-// /proc/self/clear_refs, reads VmRSS, runs the task alone, and reads VmHWM: memory = VmHWM - VmRSS,
-// the extra resident memory of the task itself, measured in a process that ran nothing else.
-// Times are wall-clock times of the call alone (both methods may use the 2 cores through TBB).
+// /proc/self/clear_refs, reads VmRSS, runs the task alone, and reads VmHWM: memory = VmHWM - VmRSS
+// (test/support/peak_memory.h), the extra resident memory of the task itself, measured in a
+// process that ran nothing else.
+// Open3D's child is `OPEN3D_PYTHON open3d_orient.py K IN OUT` instead: the script does the same
+// steps in the Python process (malloc_trim through ctypes) once the input is loaded into an
+// open3d PointCloud, so the interpreter, the open3d module and the input count no more than this
+// program's own code and input do for the C++ methods; it answers in the same files.
+// Times are wall-clock times of the call alone (every method may use the 2 cores).
 // A child's address space is limited to the memory available when it starts (RLIMIT_AS), so a
 // run too large for the machine is reported as failed instead of calling the OOM killer.
 //
+// Pictures: for a few cases, the unoriented normals and each method's oriented ones (the very
+// normals scored in the tables) are written as PLY files into BENCHMARK_CASES_DIR and rendered
+// by ORIENT_POINTS (`--normals input --method none --render`) into OUTPUT/images.
+//
 // Usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR]
-//   --quick   a subset in a few minutes; prints Markdown tables on stdout, writes no file
-//   (none)    everything; writes DIR/benchmark_results.md and PNG plots (gnuplot) into --output
+//   --quick   a subset in a few minutes; prints Markdown tables on stdout; writes no file unless
+//             --output is given, then only the pictures (into DIR/images)
+//   (none)    everything; writes DIR/benchmark_results.md, PNG plots (gnuplot) and the pictures
+//             into --output
 //   --large   adds 10M points to the scale test
 //   --data    folder holding meshes/*.off (default: CGAL_DATA_DIR of the build)
-//   --output  folder for the results of the full run (default: the doc/ folder of the sources)
+//   --output  folder for the results (default for the full run: the doc/ folder of the sources)
 
 #include "ground_truth.h"
+#include "peak_memory.h"
 
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/orient_by_contraction_visibility.h>
@@ -36,9 +50,9 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/IO/write_ply_points.h>
 #include <CGAL/Real_timer.h>
 
-#include <malloc.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -48,6 +62,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -61,6 +76,7 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #ifndef CGAL_DATA_DIR
@@ -68,6 +84,18 @@
 #endif
 #ifndef BENCHMARK_OUTPUT_DIR
 #define BENCHMARK_OUTPUT_DIR "doc"
+#endif
+#ifndef BENCHMARK_CASES_DIR
+#define BENCHMARK_CASES_DIR "benchmark_cases"
+#endif
+#ifndef ORIENT_POINTS
+#define ORIENT_POINTS "orient_points"
+#endif
+#ifndef OPEN3D_PYTHON
+#define OPEN3D_PYTHON "/usr/bin/python3"
+#endif
+#ifndef OPEN3D_SCRIPT
+#define OPEN3D_SCRIPT "open3d_orient.py"
 #endif
 
 namespace gt = ground_truth;
@@ -83,17 +111,6 @@ const unsigned k_normals = 18;  // neighbours of the unoriented normal estimatio
 // ---------------------------------------------------------------------------------------------
 // Child processes
 // ---------------------------------------------------------------------------------------------
-
-// Reads a "Name:   value kB" line of /proc/self/status; -1 if absent.
-long proc_status_kb(const char* name)
-{
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::string key = std::string(name) + ":";
-  while (std::getline(in, line))
-    if (line.compare(0, key.size(), key) == 0) return std::atol(line.c_str() + key.size());
-  return -1;
-}
 
 // Reads a "Name:   value kB" line of /proc/meminfo; -1 if absent.
 long meminfo_kb(const char* name)
@@ -154,9 +171,7 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
   std::vector<Vector_3> input_normals(entries.size());
   for (const Entry& e : entries) input_normals[std::get<2>(e)] = std::get<1>(e);
 
-  malloc_trim(0);
-  { std::ofstream clear("/proc/self/clear_refs"); clear << "5"; }  // reset VmHWM to VmRSS
-  const long base_kb = proc_status_kb("VmRSS");
+  const long base_kb = peak_memory::start();
   const auto np = CGAL::parameters::point_map(Entry_point_map()).normal_map(Entry_normal_map());
 
   CGAL::Real_timer timer;
@@ -166,7 +181,7 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
   bool ok = true;
   if (task == "mst") {
     unoriented = CGAL::mst_orient_normals(entries, k_normals, np);
-  } else if (task == "ours") {
+  } else if (task == "contraction_visibility") {
     unoriented = CGAL::orient_by_contraction_visibility(entries, np);
   } else if (task == "poisson") {
     const double spacing = CGAL::compute_average_spacing<gt::Concurrency_tag>(entries, 6, np);
@@ -177,10 +192,10 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
     return 2;
   }
   timer.stop();
-  const long peak_kb = proc_status_kb("VmHWM");
+  const long extra_kb = peak_memory::extra_kb(base_kb);
 
   std::ofstream out(out_path);
-  out << timer.time() << ' ' << std::max(0L, peak_kb - base_kb) << ' ' << (entries.end() - unoriented) << '\n';
+  out << timer.time() << ' ' << extra_kb << ' ' << (entries.end() - unoriented) << '\n';
   if (task == "poisson") {
     if (!ok || !CGAL::IO::write_polygon_mesh(out_path + ".off", reconstruction, CGAL::parameters::stream_precision(17)))
       return 4;
@@ -223,7 +238,8 @@ std::string last_message(const std::string& path)
   return m.empty() ? "" : ": " + m.substr(m.find_first_not_of(' '), 80);
 }
 
-// Runs `this program --child task` on points and normals; kills it after timeout seconds.
+// Runs `this program --child task` (Open3D's script for "open3d") on points and normals; kills it
+// after timeout seconds.
 Child_result run_child(const std::string& task, const std::vector<Point_3>& points,
                        const std::vector<Vector_3>& normals, double timeout)
 {
@@ -247,8 +263,12 @@ Child_result run_child(const std::string& task, const std::vector<Point_3>& poin
       const struct rlimit rl = {limit, limit};
       setrlimit(RLIMIT_AS, &rl);
     }
-    execl("/proc/self/exe", "orientation_benchmark", "--child", task.c_str(), in.c_str(), out.c_str(),
-          static_cast<char*>(nullptr));
+    if (task == "open3d")
+      execl(OPEN3D_PYTHON, OPEN3D_PYTHON, OPEN3D_SCRIPT, std::to_string(k_normals).c_str(), in.c_str(), out.c_str(),
+            static_cast<char*>(nullptr));
+    else
+      execl("/proc/self/exe", "orientation_benchmark", "--child", task.c_str(), in.c_str(), out.c_str(),
+            static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
@@ -363,10 +383,25 @@ struct Orientation {
   std::vector<Vector_3> normals;
 };
 
-// Orients normals with "mst" or "ours" in a child process and scores the result.
-Orientation orient(const std::string& method, const gt::Sample& s, const std::vector<Vector_3>& normals, double timeout)
+// An orienter of the comparison: its child task (also the name of its pictures), its name in
+// table columns and its full name.
+struct Method {
+  std::string task, label, title;
+  double accuracy_timeout;  // seconds per accuracy case before the child is killed ("timeout")
+};
+
+// MST and ours, at the indices below in every row; main appends Open3D when its module imports.
+std::vector<Method> g_methods = {{"mst", "MST", "mst_orient_normals", 1800},
+                                 {"contraction_visibility", "ours", "orient_by_contraction_visibility", 1800}};
+// Open3D takes minutes on flat sheets (145 s on the 30K-point plate, 808 s at 50K, where the
+// others take seconds): capped so that the full run stays near an hour.
+const double open3d_accuracy_timeout = 60;
+const std::size_t mst_index = 0, ours_index = 1;
+
+// Orients normals with method in a child process and scores the result.
+Orientation orient(const Method& method, const gt::Sample& s, const std::vector<Vector_3>& normals, double timeout)
 {
-  Child_result r = run_child(method, s.points, normals, timeout);
+  Child_result r = run_child(method.task, s.points, normals, timeout);
   Orientation o;
   o.ok = r.ok;
   o.error = r.error;
@@ -455,30 +490,31 @@ std::string unoriented_note(const Orientation& o)
 // ---------------------------------------------------------------------------------------------
 
 struct Options {
-  bool quick = false, large = false;
+  bool quick = false, large = false, output_given = false;
   std::string data = CGAL_DATA_DIR, output = BENCHMARK_OUTPUT_DIR;
 };
 
-// One accuracy row: a case, a normal estimator, both orientations.
+// One accuracy row: a case, a normal estimator, every method's orientation.
 struct Accuracy_row {
   std::string model, defect, estimator;
   std::size_t n = 0;
-  double input_outward = 0.;  // outward share of the unoriented normals given to both
-  Orientation mst, ours;
+  double input_outward = 0.;         // outward share of the unoriented normals given to every method
+  std::vector<Orientation> results;  // one per g_methods
 };
 
-// One Poisson row: distances of the reconstructions from true, MST and our normals.
+// One Poisson row: distances of the reconstructions from the true normals and from each method's.
 struct Poisson_row {
   std::string name;
   std::size_t n = 0;
-  Distance truth, mst, ours;
+  Distance truth;
+  std::vector<Distance> results;  // one per g_methods
 };
 
 // One scale row.
 struct Scale_row {
   std::size_t n = 0;
   double estimation_seconds = 0.;
-  Orientation mst, ours;
+  std::vector<Orientation> results;  // one per g_methods
 };
 
 std::vector<Vector_3> estimate(const std::string& estimator, const std::vector<Point_3>& points)
@@ -486,11 +522,103 @@ std::vector<Vector_3> estimate(const std::string& estimator, const std::vector<P
   return estimator == "jet" ? gt::jet_normals(points, k_normals) : gt::pca_normals(points, k_normals);
 }
 
-// Scores both orienters on every case with every estimator; reconstructs the cases listed in poisson_cases.
-void run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>& estimators,
-                  const std::vector<std::string>& poisson_cases, std::vector<Accuracy_row>& rows,
-                  std::vector<Poisson_row>& poisson)
+bool contains(const std::vector<std::string>& list, const std::string& item)
 {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+// "blade noise 1%" -> "blade_noise_1": a case name as a file name.
+std::string file_name(const std::string& name)
+{
+  std::string f;
+  for (const char ch : name)
+    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.') f += ch;
+    else if (!f.empty() && f.back() != '_') f += '_';
+  while (!f.empty() && f.back() == '_') f.pop_back();
+  return f;
+}
+
+// Writes points with normals as binary PLY, for orient_points.
+bool write_ply(const std::string& path, const std::vector<Point_3>& points, const std::vector<Vector_3>& normals)
+{
+  using Pwn = std::pair<Point_3, Vector_3>;
+  std::vector<Pwn> pwn(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) pwn[i] = Pwn(points[i], normals[i]);
+  return CGAL::IO::write_PLY(path, pwn, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>())
+                                            .normal_map(CGAL::Second_of_pair_property_map<Pwn>()));
+}
+
+// A case to picture: orient_points' --size, and a picture per view: file name suffix and --view
+// direction ("": orient_points' automatic view).
+struct Picture_case {
+  std::string name, size;
+  std::vector<std::pair<std::string, std::string>> views;
+};
+
+// Pictures of case c: its unoriented normals and each method's oriented ones, the very normals
+// scored in row. They are written as PLY files into BENCHMARK_CASES_DIR (to render them again)
+// and rendered by orient_points into output_dir/images/benchmark_<case>_<method><view>.png.
+// Returns their Markdown, links relative to output_dir; ok becomes false if a picture failed.
+std::string render_case(const Case& c, const Picture_case& how, const Accuracy_row& row,
+                        const std::vector<Vector_3>& input, const std::string& output_dir, bool& ok)
+{
+  struct Picture {
+    std::string name, caption;
+    const std::vector<Vector_3>* normals;  // nullptr: the method failed, nothing to draw
+  };
+  std::vector<Picture> pictures = {
+      {"unoriented", "unoriented " + row.estimator + " normals: " + fixed(100. * row.input_outward, 2) + " % outward",
+       &input}};
+  for (std::size_t m = 0; m < g_methods.size(); ++m) {
+    const Orientation& o = row.results[m];
+    pictures.push_back({g_methods[m].task,
+                        g_methods[m].title + ": " +
+                            (o.ok ? fixed(100. * o.outward, 2) + " % outward" + unoriented_note(o)
+                                  : "failed (" + short_error(o.error) + ")"),
+                        o.ok ? &o.normals : nullptr});
+  }
+  const std::string stem = "benchmark_" + file_name(c.name()), rendered = g_temp_dir + "/rendered.ply";
+  std::string images = "|", alignment = "|", captions = "|";
+  for (const Picture& p : pictures) {
+    const std::string ply = std::string(BENCHMARK_CASES_DIR) + "/" + stem + "_" + p.name + ".ply";
+    std::string cell;
+    if (p.normals && !write_ply(ply, c.sample.points, *p.normals)) {
+      std::cerr << "orientation_benchmark: error: cannot write " << ply << std::endl;
+      ok = false;
+    } else if (p.normals) {
+      for (const auto& [suffix, direction] : how.views) {
+        const std::string png = "images/" + stem + "_" + p.name + suffix + ".png";
+        const std::string command = "'" ORIENT_POINTS "' '" + ply + "' -o '" + rendered +
+                                    "' --normals input --method none --quiet --size " + how.size +
+                                    (direction.empty() ? "" : " --view " + direction) + " --render '" +
+                                    output_dir + "/" + png + "'";
+        if (std::system(command.c_str()) == 0) {
+          cell += " ![" + c.name() + ", " + p.name + suffix + "](" + png + ")";
+        } else {
+          std::cerr << "orientation_benchmark: error: cannot render " << ply << " into " << output_dir << "/"
+                    << png << std::endl;
+          ok = false;
+        }
+        std::remove(rendered.c_str());
+      }
+    }
+    images += cell + " |";
+    alignment += ":---:|";
+    captions += " " + p.caption + " |";
+  }
+  return "**" + c.name() + "** (" + row.estimator + " normals, " + std::to_string(row.n) + " points)\n\n" + images +
+         "\n" + alignment + "\n" + captions + "\n";
+}
+
+// Scores every method on every case with every estimator. With the first estimator, reconstructs
+// the cases named in poisson_cases and, unless output_dir is empty, renders those named in
+// picture_cases into it, appending their Markdown to pictures_md. False if a picture failed.
+bool run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>& estimators,
+                  const std::vector<std::string>& poisson_cases, const std::vector<Picture_case>& picture_cases,
+                  const std::string& output_dir, std::vector<Accuracy_row>& rows, std::vector<Poisson_row>& poisson,
+                  std::string& pictures_md)
+{
+  bool pictures_ok = true;
   std::size_t done = 0;
   for (const Case& c : cases) {
     for (const std::string& estimator : estimators) {
@@ -502,43 +630,54 @@ void run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>
       row.n = c.sample.points.size();
       const std::vector<Vector_3> normals = estimate(estimator, c.sample.points);
       row.input_outward = gt::outward_share(normals, c.sample.true_normals);
-      row.mst = orient("mst", c.sample, normals, 1800);
-      row.ours = orient("ours", c.sample, normals, 1800);
+      for (const Method& m : g_methods) row.results.push_back(orient(m, c.sample, normals, m.accuracy_timeout));
       std::cerr << "[" << done << "/" << cases.size() * estimators.size() << "] " << c.name() << " " << estimator
-                << " n=" << row.n << ": MST " << percent(row.mst, row.mst.outward) << " % in " << seconds(row.mst)
-                << " s, ours " << percent(row.ours, row.ours.outward) << " % in " << seconds(row.ours) << " s"
-                << std::endl;
-      for (const Orientation* o : {&row.mst, &row.ours})
-        if (!o->ok) std::cerr << "    " << (o == &row.mst ? "MST" : "ours") << " failed: " << o->error << std::endl;
-      const bool recon = estimator == estimators.front() &&
-                         std::find(poisson_cases.begin(), poisson_cases.end(), c.name()) != poisson_cases.end();
-      if (recon) {
+                << " n=" << row.n << ":";
+      for (std::size_t m = 0; m < g_methods.size(); ++m) {
+        const Orientation& o = row.results[m];
+        std::cerr << (m == 0 ? " " : ", ") << g_methods[m].label << " " << percent(o, o.outward) << " % in "
+                  << seconds(o) << " s";
+      }
+      std::cerr << std::endl;
+      for (std::size_t m = 0; m < g_methods.size(); ++m)
+        if (!row.results[m].ok) std::cerr << "    " << g_methods[m].label << " failed: " << row.results[m].error << std::endl;
+      const bool first = estimator == estimators.front();
+      if (first && contains(poisson_cases, c.name())) {
         Poisson_row p;
         p.name = c.name() + " " + estimator;
         p.n = row.n;
         p.truth = reconstruct(c.sample, c.sample.true_normals, c.source->mesh, 900);
-        if (row.mst.ok) p.mst = reconstruct(c.sample, row.mst.normals, c.source->mesh, 900);
-        else p.mst.error = "no normals";
-        if (row.ours.ok) p.ours = reconstruct(c.sample, row.ours.normals, c.source->mesh, 900);
-        else p.ours.error = "no normals";
-        for (const Distance* d : {&p.truth, &p.mst, &p.ours})
-          if (!d->ok) std::cerr << "    Poisson failed: " << d->error << std::endl;
-        std::cerr << "    Poisson mean distance (% diag): truth " << (p.truth.ok ? fixed(p.truth.mean, 3) : p.truth.error)
-                  << ", MST " << (p.mst.ok ? fixed(p.mst.mean, 3) : p.mst.error) << ", ours "
-                  << (p.ours.ok ? fixed(p.ours.mean, 3) : p.ours.error) << " (reconstructions "
-                  << fixed(p.truth.seconds + p.mst.seconds + p.ours.seconds, 1) << " s)" << std::endl;
+        for (const Orientation& o : row.results) {
+          Distance d;
+          if (o.ok) d = reconstruct(c.sample, o.normals, c.source->mesh, 900);
+          else d.error = "no normals";
+          p.results.push_back(d);
+        }
+        const auto mean = [](const Distance& d) { return d.ok ? fixed(d.mean, 3) : d.error; };
+        double reconstruction_seconds = p.truth.seconds;
+        std::cerr << "    Poisson mean distance (% diag): truth " << mean(p.truth);
+        for (std::size_t m = 0; m < g_methods.size(); ++m) {
+          std::cerr << ", " << g_methods[m].label << " " << mean(p.results[m]);
+          reconstruction_seconds += p.results[m].seconds;
+        }
+        std::cerr << " (reconstructions " << fixed(reconstruction_seconds, 1) << " s)" << std::endl;
         poisson.push_back(std::move(p));
       }
-      row.mst.normals.clear();
-      row.mst.normals.shrink_to_fit();
-      row.ours.normals.clear();
-      row.ours.normals.shrink_to_fit();
+      const auto pictured = std::find_if(picture_cases.begin(), picture_cases.end(),
+                                         [&](const Picture_case& p) { return p.name == c.name(); });
+      if (first && !output_dir.empty() && pictured != picture_cases.end())
+        pictures_md += "\n" + render_case(c, *pictured, row, normals, output_dir, pictures_ok);
+      for (Orientation& o : row.results) {
+        o.normals.clear();
+        o.normals.shrink_to_fit();
+      }
       rows.push_back(std::move(row));
     }
   }
+  return pictures_ok;
 }
 
-// Time and memory of both orienters on one model at several sizes (PCA normals, clean).
+// Time and memory of every method on one model at several sizes (PCA normals, clean).
 std::vector<Scale_row> run_scale(const Model& model, const std::vector<std::size_t>& sizes)
 {
   std::vector<Scale_row> rows;
@@ -551,39 +690,62 @@ std::vector<Scale_row> run_scale(const Model& model, const std::vector<std::size
     const std::vector<Vector_3> normals = gt::pca_normals(s.points, k_normals);
     timer.stop();
     row.estimation_seconds = timer.time();
-    row.mst = orient("mst", s, normals, 7200);
-    row.ours = orient("ours", s, normals, 7200);
-    std::cerr << "[scale] " << model.name << " n=" << n << ": MST " << seconds(row.mst) << " s "
-              << megabytes(row.mst) << " MB, ours " << seconds(row.ours) << " s " << megabytes(row.ours) << " MB"
-              << std::endl;
-    row.mst.normals.clear();
-    row.ours.normals.clear();
+    std::cerr << "[scale] " << model.name << " n=" << n << ":";
+    for (const Method& m : g_methods) {
+      row.results.push_back(orient(m, s, normals, 7200));
+      Orientation& o = row.results.back();
+      std::cerr << " " << m.label << " " << seconds(o) << " s " << megabytes(o) << " MB";
+      o.normals.clear();
+      o.normals.shrink_to_fit();
+    }
+    std::cerr << std::endl;
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+// Column headers: for each method, its label before each of the given headers.
+std::string method_columns(const std::vector<std::string>& headers)
+{
+  std::string t;
+  for (const Method& m : g_methods)
+    for (const std::string& h : headers) t += " " + m.label + " " + h + " |";
+  return t;
+}
+
+// The Markdown alignment row of a table with left columns then right-aligned numeric ones.
+std::string rule(std::size_t left, std::size_t right)
+{
+  std::string t = "|";
+  for (std::size_t i = 0; i < left; ++i) t += "---|";
+  for (std::size_t i = 0; i < right; ++i) t += "---:|";
+  return t + "\n";
 }
 
 std::string accuracy_table(const std::vector<Accuracy_row>& rows, bool full)
 {
   std::ostringstream t;
   if (full) {
-    t << "| case | normals | n | input outward % | MST outward % | MST consistent % | MST s | MST MB | ours outward % | ours consistent % | ours s | ours MB |\n"
-      << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const auto& r : rows)
+    t << "| case | normals | n | input outward % |"
+      << method_columns({"outward %", "consistent %", "s", "MB"}) << "\n" << rule(2, 2 + 4 * g_methods.size());
+    for (const auto& r : rows) {
       t << "| " << r.model << " " << r.defect << " | " << r.estimator << " | " << r.n << " | "
-        << fixed(100. * r.input_outward, 2) << " | "
-        << percent(r.mst, r.mst.outward) << unoriented_note(r.mst) << " | " << percent(r.mst, r.mst.consistent)
-        << " | " << seconds(r.mst) << " | " << megabytes(r.mst) << " | " << percent(r.ours, r.ours.outward)
-        << unoriented_note(r.ours) << " | " << percent(r.ours, r.ours.consistent) << " | " << seconds(r.ours)
-        << " | " << megabytes(r.ours) << " |\n";
+        << fixed(100. * r.input_outward, 2) << " |";
+      for (const Orientation& o : r.results)
+        t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
+          << seconds(o) << " | " << megabytes(o) << " |";
+      t << "\n";
+    }
   } else {
-    t << "| case | n | MST outward % | MST consistent % | MST s | ours outward % | ours consistent % | ours s |\n"
-      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-    for (const auto& r : rows)
-      t << "| " << r.model << " " << r.defect << " " << r.estimator << " | " << r.n << " | "
-        << percent(r.mst, r.mst.outward) << unoriented_note(r.mst) << " | " << percent(r.mst, r.mst.consistent)
-        << " | " << seconds(r.mst) << " | " << percent(r.ours, r.ours.outward) << unoriented_note(r.ours) << " | "
-        << percent(r.ours, r.ours.consistent) << " | " << seconds(r.ours) << " |\n";
+    t << "| case | n |" << method_columns({"outward %", "consistent %", "s"}) << "\n"
+      << rule(1, 1 + 3 * g_methods.size());
+    for (const auto& r : rows) {
+      t << "| " << r.model << " " << r.defect << " " << r.estimator << " | " << r.n << " |";
+      for (const Orientation& o : r.results)
+        t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
+          << seconds(o) << " |";
+      t << "\n";
+    }
   }
   return t.str();
 }
@@ -591,11 +753,14 @@ std::string accuracy_table(const std::vector<Accuracy_row>& rows, bool full)
 std::string poisson_table(const std::vector<Poisson_row>& rows)
 {
   std::ostringstream t;
-  t << "| case | n | true normals: rec→mesh | mesh→rec | mean | MST: rec→mesh | mesh→rec | mean | ours: rec→mesh | mesh→rec | mean |\n"
-    << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : rows)
-    t << "| " << r.name << " | " << r.n << " | " << distances(r.truth) << " | " << distances(r.mst) << " | "
-      << distances(r.ours) << " |\n";
+  t << "| case | n | true normals: rec→mesh | mesh→rec | mean |";
+  for (const Method& m : g_methods) t << " " << m.label << ": rec→mesh | mesh→rec | mean |";
+  t << "\n" << rule(1, 4 + 3 * g_methods.size());
+  for (const auto& r : rows) {
+    t << "| " << r.name << " | " << r.n << " | " << distances(r.truth) << " |";
+    for (const Distance& d : r.results) t << " " << distances(d) << " |";
+    t << "\n";
+  }
   return t.str();
 }
 
@@ -604,25 +769,26 @@ std::string summary_table(const std::vector<Accuracy_row>& rows, const std::vect
                           const std::vector<std::string>& estimators)
 {
   std::ostringstream t;
-  t << "| defect | normals | models | MST mean outward % | MST worst % | ours mean outward % | ours worst % |\n"
-    << "|---|---|---:|---:|---:|---:|---:|\n";
+  t << "| defect | normals | models |" << method_columns({"mean outward %", "worst %"}) << "\n"
+    << rule(2, 1 + 2 * g_methods.size());
   for (const std::string& d : defects)
     for (const std::string& e : estimators) {
-      double sum_mst = 0., sum_ours = 0., worst_mst = 1., worst_ours = 1.;
+      std::vector<double> sum(g_methods.size(), 0.), worst(g_methods.size(), 1.);
       std::size_t count = 0;
       for (const auto& r : rows)
         if (r.defect == d && r.estimator == e) {
           ++count;
-          const double m = r.mst.ok ? r.mst.outward : 0., o = r.ours.ok ? r.ours.outward : 0.;  // failure = 0 %
-          sum_mst += m;
-          sum_ours += o;
-          worst_mst = std::min(worst_mst, m);
-          worst_ours = std::min(worst_ours, o);
+          for (std::size_t m = 0; m < g_methods.size(); ++m) {
+            const double share = r.results[m].ok ? r.results[m].outward : 0.;  // failure = 0 %
+            sum[m] += share;
+            worst[m] = std::min(worst[m], share);
+          }
         }
       if (count == 0) continue;
-      t << "| " << d << " | " << e << " | " << count << " | " << fixed(100. * sum_mst / count, 2) << " | "
-        << fixed(100. * worst_mst, 2) << " | " << fixed(100. * sum_ours / count, 2) << " | "
-        << fixed(100. * worst_ours, 2) << " |\n";
+      t << "| " << d << " | " << e << " | " << count << " |";
+      for (std::size_t m = 0; m < g_methods.size(); ++m)
+        t << " " << fixed(100. * sum[m] / count, 2) << " | " << fixed(100. * worst[m], 2) << " |";
+      t << "\n";
     }
   return t.str();
 }
@@ -631,11 +797,13 @@ std::string summary_table(const std::vector<Accuracy_row>& rows, const std::vect
 std::string below_mst(const std::vector<Accuracy_row>& rows)
 {
   std::ostringstream t;
-  for (const auto& r : rows)
-    if (r.mst.ok && (!r.ours.ok || r.ours.outward < r.mst.outward - 0.005))
+  for (const auto& r : rows) {
+    const Orientation &mst = r.results[mst_index], &ours = r.results[ours_index];
+    if (mst.ok && (!ours.ok || ours.outward < mst.outward - 0.005))
       t << "- " << r.model << " " << r.defect << " " << r.estimator << ": ours "
-        << (r.ours.ok ? fixed(100. * r.ours.outward, 2) + " %" : r.ours.error) << ", MST "
-        << fixed(100. * r.mst.outward, 2) << " %\n";
+        << (ours.ok ? fixed(100. * ours.outward, 2) + " %" : ours.error) << ", MST " << fixed(100. * mst.outward, 2)
+        << " %\n";
+  }
   const std::string list = t.str();
   return list.empty() ? "none\n" : list;
 }
@@ -643,12 +811,14 @@ std::string below_mst(const std::vector<Accuracy_row>& rows)
 std::string scale_table(const std::vector<Scale_row>& rows)
 {
   std::ostringstream t;
-  t << "| n | PCA normals s | MST s | MST MB | MST outward % | ours s | ours MB | ours outward % |\n"
-    << "|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (const auto& r : rows)
-    t << "| " << r.n << " | " << fixed(r.estimation_seconds, 2) << " | " << seconds(r.mst) << " | "
-      << megabytes(r.mst) << " | " << percent(r.mst, r.mst.outward) << " | " << seconds(r.ours) << " | "
-      << megabytes(r.ours) << " | " << percent(r.ours, r.ours.outward) << " |\n";
+  t << "| n | PCA normals s |" << method_columns({"s", "MB", "outward %"}) << "\n"
+    << rule(0, 2 + 3 * g_methods.size());
+  for (const auto& r : rows) {
+    t << "| " << r.n << " | " << fixed(r.estimation_seconds, 2) << " |";
+    for (const Orientation& o : r.results)
+      t << " " << seconds(o) << " | " << megabytes(o) << " | " << percent(o, o.outward) << " |";
+    t << "\n";
+  }
   return t.str();
 }
 
@@ -656,7 +826,8 @@ std::string scale_table(const std::vector<Scale_row>& rows)
 bool plot(const std::string& dir, const std::vector<Accuracy_row>& rows, const std::vector<std::string>& noise_models,
           const std::vector<Scale_row>& scale, const std::string& scale_model)
 {
-  // accuracy against noise: one block per model, columns noise %, MST outward %, ours outward %
+  const auto value = [](const Orientation& o, double v) { return o.ok ? v : NAN; };
+  // accuracy against noise: one block per model, columns noise %, then each method's outward %
   const std::string noise_dat = g_temp_dir + "/noise.dat";
   {
     std::ofstream d(noise_dat);
@@ -664,46 +835,68 @@ bool plot(const std::string& dir, const std::vector<Accuracy_row>& rows, const s
       d << "\"" << m << "\"\n";
       for (const std::string level : {"clean", "noise 0.5%", "noise 1%", "noise 3%"})
         for (const auto& r : rows)
-          if (r.model == m && r.defect == level && r.estimator == "PCA")
-            d << (level == "clean" ? 0. : std::atof(level.c_str() + 6)) << ' '
-              << (r.mst.ok ? 100. * r.mst.outward : NAN) << ' ' << (r.ours.ok ? 100. * r.ours.outward : NAN) << '\n';
+          if (r.model == m && r.defect == level && r.estimator == "PCA") {
+            d << (level == "clean" ? 0. : std::atof(level.c_str() + 6));
+            for (const Orientation& o : r.results) d << ' ' << value(o, 100. * o.outward);
+            d << '\n';
+          }
       d << "\n\n";
     }
   }
+  // cost against size: columns n, each method's seconds, each method's MB
   const std::string scale_dat = g_temp_dir + "/scale.dat";
   {
     std::ofstream d(scale_dat);
-    for (const auto& r : scale)
-      d << r.n << ' ' << (r.mst.ok ? r.mst.seconds : NAN) << ' ' << (r.ours.ok ? r.ours.seconds : NAN) << ' '
-        << (r.mst.ok ? r.mst.memory_mb : NAN) << ' ' << (r.ours.ok ? r.ours.memory_mb : NAN) << '\n';
+    for (const auto& r : scale) {
+      d << r.n;
+      for (const Orientation& o : r.results) d << ' ' << value(o, o.seconds);
+      for (const Orientation& o : r.results) d << ' ' << value(o, o.memory_mb);
+      d << '\n';
+    }
   }
+  const std::size_t methods = g_methods.size();
+  // gnuplot plot command: one line per method, its column first_column + method index
+  const auto lines = [&](std::size_t first_column) {
+    std::string p = "plot '" + scale_dat + "'";
+    for (std::size_t m = 0; m < methods; ++m)
+      p += (m == 0 ? "" : ", ''") + std::string(" using 1:") + std::to_string(first_column + m) +
+           " with linespoints title '" + g_methods[m].title + "'";
+    return p + "\n";
+  };
   const std::string script = g_temp_dir + "/plots.gp";
   {
     std::ofstream g(script);
-    g << "set terminal pngcairo size 1200,500 font ',10' noenhanced\n"
+    g << "set terminal pngcairo size " << 600 * methods << ",500 font ',10' noenhanced\n"
       << "set output '" << dir << "/benchmark_accuracy_noise.png'\n"
-      << "set multiplot layout 1,2 title 'Share of outward normals against noise (PCA normals, k = 18)'\n"
+      << "set multiplot layout 1," << methods << " title 'Share of outward normals against noise (PCA normals, k = 18)'\n"
       << "set xlabel 'noise: displacement in % of the bounding-box diagonal'\nset ylabel 'outward %'\n"
-      << "set yrange [0:100]\nset xrange [-0.1:3.1]\nset grid\nset key bottom left\n"
-      << "set title 'mst_orient_normals'\n"
-      << "plot for [i=0:" << noise_models.size() - 1 << "] '" << noise_dat
-      << "' index i using 1:2 with linespoints title columnheader(1)\n"
-      << "set title 'orient_by_contraction_visibility'\n"
-      << "plot for [i=0:" << noise_models.size() - 1 << "] '" << noise_dat
-      << "' index i using 1:3 with linespoints title columnheader(1)\n"
-      << "unset multiplot\n"
+      << "set yrange [0:100]\nset xrange [-0.1:3.1]\nset grid\nset key bottom left\n";
+    for (std::size_t m = 0; m < methods; ++m)
+      g << "set title '" << g_methods[m].title << "'\n"
+        << "plot for [i=0:" << noise_models.size() - 1 << "] '" << noise_dat << "' index i using 1:" << 2 + m
+        << " with linespoints title columnheader(1)\n";
+    g << "unset multiplot\n"
+      << "set terminal pngcairo size 1200,500 font ',10' noenhanced\n"
       << "set output '" << dir << "/benchmark_scale.png'\n"
       << "set multiplot layout 1,2 title 'Cost against size (" << scale_model << ", PCA normals)'\n"
       << "set logscale xy\nset xrange [*:*]\nset yrange [*:*]\nset grid\nset key top left\nset xlabel 'points'\n"
-      << "set title 'orientation time'\nset ylabel 'seconds'\n"
-      << "plot '" << scale_dat << "' using 1:2 with linespoints title 'mst_orient_normals', '' using 1:3 "
-         "with linespoints title 'orient_by_contraction_visibility'\n"
-      << "set title 'peak memory (extra resident set)'\nset ylabel 'MB'\n"
-      << "plot '" << scale_dat << "' using 1:4 with linespoints title 'mst_orient_normals', '' using 1:5 "
-         "with linespoints title 'orient_by_contraction_visibility'\n"
+      << "set title 'orientation time'\nset ylabel 'seconds'\n" << lines(2)
+      << "set title 'peak memory (extra resident set)'\nset ylabel 'MB'\n" << lines(2 + methods)
       << "unset multiplot\n";
   }
   return std::system(("gnuplot '" + script + "'").c_str()) == 0;
+}
+
+// Open3D's version if OPEN3D_PYTHON imports open3d, else "".
+std::string open3d_version()
+{
+  FILE* pipe = popen("'" OPEN3D_PYTHON "' -c 'import open3d; print(open3d.__version__)' 2>/dev/null", "r");
+  if (!pipe) return "";
+  char buffer[64] = "";
+  const bool read = std::fgets(buffer, sizeof buffer, pipe) != nullptr;
+  std::string version = pclose(pipe) == 0 && read ? buffer : "";
+  while (!version.empty() && std::isspace(static_cast<unsigned char>(version.back()))) version.pop_back();
+  return version;
 }
 
 // A one-line error and a non-zero exit.
@@ -738,19 +931,38 @@ int main(int argc, char** argv)
     const std::string a = argv[i];
     if (a == "--quick") opt.quick = true;
     else if (a == "--large") opt.large = true;
-    else if ((a == "--data" || a == "--output") && i + 1 < argc) (a == "--data" ? opt.data : opt.output) = argv[++i];
-    else if (a == "--help" || a == "-h") {
+    else if (a == "--data" && i + 1 < argc) opt.data = argv[++i];
+    else if (a == "--output" && i + 1 < argc) {
+      opt.output = argv[++i];
+      opt.output_given = true;
+    } else if (a == "--help" || a == "-h") {
       std::cout << "usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR]\n";
       return 0;
     } else fail("bad option '" + a + "' (usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR])");
   }
   if (opt.data.empty()) fail("no data folder: pass --data DIR (CGAL's data, holding meshes/)");
   if (!is_directory(opt.data + "/meshes")) fail("no meshes/ folder in data folder '" + opt.data + "'");
-  if (!opt.quick && !is_directory(opt.output)) fail("output folder '" + opt.output + "' does not exist");
+  const bool pictures = !opt.quick || opt.output_given;  // --quick writes files only when asked to
+  if (pictures) {
+    if (!is_directory(opt.output)) fail("output folder '" + opt.output + "' does not exist");
+    for (const std::string& dir : {opt.output + "/images", std::string(BENCHMARK_CASES_DIR)})
+      if (!is_directory(dir) && mkdir(dir.c_str(), 0777) != 0) fail("cannot create folder '" + dir + "'");
+  }
 
   char temp[] = "/tmp/orientation_benchmark.XXXXXX";
   if (!mkdtemp(temp)) fail("cannot create a temporary folder in /tmp");
   g_temp_dir = temp;
+
+  const std::string open3d = open3d_version();
+  if (!open3d.empty())
+    g_methods.push_back({"open3d", "Open3D", "Open3D orient_normals_consistent_tangent_plane", open3d_accuracy_timeout});
+  const std::string open3d_note =
+      open3d.empty() ? "Open3D was not installed (`" OPEN3D_PYTHON " -c \"import open3d\"` failed; Debian: "
+                       "python3-open3d): no Open3D column.\n"
+                     : "Open3D " + open3d + ": `PointCloud.orient_normals_consistent_tangent_plane(" +
+                           std::to_string(k_normals) + ")` run by benchmark/open3d_orient.py, stopped after " +
+                           fixed(open3d_accuracy_timeout, 0) + " s per accuracy case (\"timeout\").\n";
+  std::cerr << open3d_note;
 
   // Models: closed and open, thin parts (blade), several components (blobby_3cc), nearby sheets (plate).
   const std::vector<std::string> model_names =
@@ -790,12 +1002,23 @@ int main(int argc, char** argv)
   else
     for (const std::string& name : model_names)
       for (const std::string& d : {"clean", "noise 1%"}) poisson_cases.push_back(name + " " + d);
+  // Every method right; MST right on one side of the thin blade only (seen from behind), and the
+  // blade under noise. The blade, long along y and thin along z, is shown from both sides.
+  const std::vector<std::pair<std::string, std::string>> both_sides = {{"_front", "0.3,0,1"}, {"_back", "-0.3,0,-1"}};
+  const std::vector<Picture_case> picture_cases = {
+      {"bunny00 clean", "400x400", {{"", ""}}},
+      {"blade clean", "120x500", both_sides},
+      {"blade noise 1%", "120x500", both_sides}};
 
   CGAL::Real_timer total;
   total.start();
   std::vector<Accuracy_row> accuracy;
   std::vector<Poisson_row> poisson;
-  run_accuracy(cases, estimators, poisson_cases, accuracy, poisson);
+  std::string pictures_md;
+  int status = 0;
+  if (!run_accuracy(cases, estimators, poisson_cases, picture_cases, pictures ? opt.output : std::string(), accuracy,
+                    poisson, pictures_md))
+    status = 1;
 
   const std::string scale_model = "armadillo";
   Model scale_source;
@@ -810,16 +1033,22 @@ int main(int argc, char** argv)
   const std::string poisson_md = poisson_table(poisson);
   const std::string scale_md = scale_table(scale);
   const std::string models_md = models_table.str();
+  const std::string pictures_legend =
+      "The very normals scored above, rendered by `orient_points --normals input --method none --render`: "
+      "orange where the normal points towards the eye, black where it points away, so outward normals show "
+      "orange and flipped ones black. The blade, a thin shell, is shown from its front and from its back.\n";
   std::cerr << "cases where ours is more than 0.5 points below MST:\n" << below_mst(accuracy);
-  int status = 0;
   if (opt.quick) {
-    std::cout << "## Orientation (" << n << " points unless sparse, PCA normals k = " << k_normals << ")\n\n"
-              << accuracy_md << "\n## Poisson reconstruction: distance to the true mesh, % of its bbox diagonal\n\n"
-              << poisson_md << "\n## Scale (" << scale_model << ", clean)\n\n" << scale_md;
+    std::cout << open3d_note << "\n## Orientation (" << n << " points unless sparse, PCA normals k = " << k_normals
+              << ")\n\n" << accuracy_md
+              << "\n## Poisson reconstruction: distance to the true mesh, % of its bbox diagonal\n\n" << poisson_md
+              << "\n## Scale (" << scale_model << ", clean)\n\n" << scale_md;
+    if (pictures) std::cout << "\n## Pictures (in " << opt.output << ")\n\n" << pictures_legend << pictures_md;
   } else {
     const std::string md_path = opt.output + "/benchmark_results.md";
     std::ofstream md(md_path);
-    md << "# Benchmark: orient_by_contraction_visibility against mst_orient_normals\n\n"
+    md << "# Benchmark: orient_by_contraction_visibility against mst_orient_normals"
+       << (open3d.empty() ? "" : " and Open3D") << "\n\n"
        << "Generated by `build/bin/orientation_benchmark`" << (opt.large ? " --large" : "") << " on " << today()
        << " (" << std::thread::hardware_concurrency() << " hardware threads), in " << fixed(total.time() / 60., 1)
        << " min.\n\n"
@@ -827,15 +1056,17 @@ int main(int argc, char** argv)
        << "`plate` is a closed 1 x 1 x 0.02 box (two sheets 0.02 apart). Defects: fixed-distance noise (every "
        << "point moved by exactly that share of the bounding-box diagonal in a random direction, paper Fig. 6), "
        << "non-uniform density (a point kept with probability 0.02 + 0.98 t^2 along x), 8 holes of radius 4 % of "
-       << "the diagonal, sparse (3000 points). Both orienters get the very same unoriented normals (PCA or jet, "
+       << "the diagonal, sparse (3000 points). All orienters get the very same unoriented normals (PCA or jet, "
        << "k = " << k_normals << "); `mst_orient_normals` uses k = " << k_normals
-       << ", `orient_by_contraction_visibility` its defaults.\n\n"
+       << ", `orient_by_contraction_visibility` its defaults. " << open3d_note << "\n"
        << "Outward %: share of normals with n . n_true > 0. Consistent %: the same up to one global sign. "
-       << "Input outward %: the same for the unoriented normals given to both (what doing nothing scores). "
+       << "Input outward %: the same for the unoriented normals given to all (what doing nothing scores). "
        << "\"k unoriented\": points an orienter reported as not oriented (their normals are left as given). "
        << "Time: wall-clock time of the orientation call alone. Memory: extra peak resident memory of the call, "
        << "measured in a fresh process per call (VmHWM after the call minus VmRSS before it, the peak reset "
-       << "through /proc/self/clear_refs), so neither orienter sees the other's memory. A process may use at "
+       << "through /proc/self/clear_refs), so no orienter sees another's memory; Open3D's Python process "
+       << "measures itself the same way once its input is loaded, so neither the interpreter nor the open3d "
+       << "module count. A process may use at "
        << "most the memory available when it starts (RLIMIT_AS): beyond, the run is reported as failed.\n\n"
        << "## Models\n\n" << models_md
        << "\n## Summary: mean over models\n\n" << summary_table(accuracy, defects, estimators)
@@ -850,7 +1081,8 @@ int main(int argc, char** argv)
        << "the mean of both mean point-to-surface distances. Open meshes (blade, blobby_3cc) cost even true "
        << "normals some distance: Poisson closes them.\n\n"
        << poisson_md << "\n## Scale\n\n" << scale_model << ", clean samples, PCA normals (k = " << k_normals
-       << ").\n\n" << scale_md << "\n![time and memory against size](benchmark_scale.png)\n";
+       << ").\n\n" << scale_md << "\n![time and memory against size](benchmark_scale.png)\n"
+       << "\n## Pictures\n\n" << pictures_legend << pictures_md;
     if (!md) fail("cannot write " + md_path);
     std::cerr << "wrote " << md_path << std::endl;
     std::vector<std::string> noise_models(model_names.begin(), model_names.end());

@@ -22,7 +22,7 @@ if [ ! -f doc/benchmark_results.md ]; then
   placeholder="$(pwd)/$out/placeholder"
   mkdir -p "$placeholder"
   cat > "$placeholder/benchmark_results.md" <<'EOF'
-# Benchmark: orient_by_contraction_visibility against mst_orient_normals
+# Benchmark: orient_by_contraction_visibility against mst_orient_normals and Open3D
 
 Not generated yet: `build/bin/orientation_benchmark` writes this page
 (`doc/benchmark_results.md`) and its plots; commit them and rebuild the manual.

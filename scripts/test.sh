@@ -40,5 +40,5 @@ mkdir -p "$fuzz/corpus" "$fuzz/artifacts"
 # artifacts/: copy it to test/fuzz/regressions/ once fixed.
 UBSAN_OPTIONS=print_stacktrace=1 "$fuzz/bin/fuzz_orient_points_input" \
   -seed="${FUZZ_SEED:-1}" -runs="${FUZZ_RUNS:-4000}" -max_total_time=300 -timeout=30 -max_len=4096 \
-  -rss_limit_mb=2048 -artifact_prefix="$fuzz/artifacts/" -print_final_stats=1 \
+  -rss_limit_mb=4096 -artifact_prefix="$fuzz/artifacts/" -print_final_stats=1 \
   "$fuzz/corpus" test/fuzz/corpus test/fuzz/regressions

@@ -168,11 +168,8 @@ TEST(BadInput, FarFromTheOriginGivesTheSameOrientation)
     std::vector<Point_3> moved;
     for (const Point_3& p : s.points)
       moved.push_back(p + Vector_3(offset, -offset, offset));
-    const std::vector<Vector_3> far = orienters::contraction_visibility(moved, normals);
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < far.size(); ++i)
-      same += far[i] * at_origin[i] > 0.;
-    EXPECT_EQ(same, far.size()) << offset;
+    EXPECT_EQ(orienters::sign_differences(orienters::contraction_visibility(moved, normals), at_origin), 0u)
+      << offset;
   }
 }
 
@@ -273,10 +270,7 @@ TEST(Hostile, HugeAndTinyCoordinatesGiveTheSameOrientation)
     std::size_t unoriented = 1;
     const std::vector<Vector_3> oriented = orienters::contraction_visibility(scaled, normals, &unoriented);
     EXPECT_EQ(unoriented, 0u) << scale;
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < oriented.size(); ++i)
-      same += oriented[i] * unit_sphere[i] > 0.;
-    EXPECT_EQ(same, oriented.size()) << scale;
+    EXPECT_EQ(orienters::sign_differences(oriented, unit_sphere), 0u) << scale;
   }
 }
 

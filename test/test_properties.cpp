@@ -66,11 +66,7 @@ Random_input random_input(std::mt19937& random)
 /// Both normal sets point the same way at every point.
 void expect_same_signs(const std::vector<Vector_3>& a, const std::vector<Vector_3>& b)
 {
-  ASSERT_EQ(a.size(), b.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    differ += !(a[i] * b[i] > 0.);
-  EXPECT_EQ(differ, 0u) << "of " << a.size() << " points";
+  EXPECT_EQ(orienters::sign_differences(a, b), 0u) << "of " << a.size() << " points";
 }
 
 /// A random signed permutation of the axes: one of the cube's 48 symmetries.

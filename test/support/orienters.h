@@ -10,6 +10,7 @@
 #include <CGAL/orient_by_contraction_visibility.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <tuple>
 #include <vector>
 
@@ -40,6 +41,16 @@ inline std::vector<Vector_3> in_input_order(const std::vector<Indexed_point>& or
   for (const Indexed_point& p : oriented)
     normals[std::get<2>(p)] = std::get<1>(p);
   return normals;
+}
+
+/// How many points the two normal sets orient differently (a zero dot
+/// product counts as a difference).
+inline std::size_t sign_differences(const std::vector<Vector_3>& a, const std::vector<Vector_3>& b)
+{
+  std::size_t differ = a.size() == b.size() ? 0 : (std::max)(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    differ += !(a[i] * b[i] > 0.);
+  return differ;
 }
 
 /// CGAL::orient_by_contraction_visibility with `np` (point and normal maps are added).

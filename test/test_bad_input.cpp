@@ -34,6 +34,15 @@ void expect_unit_normals(std::vector<Indexed_point>::const_iterator first,
     EXPECT_TRUE(is_unit(std::get<1>(*first))) << std::get<1>(*first);
 }
 
+/// Every point got the same unit normal: one side for a degenerate set.
+void expect_one_common_unit_normal(const std::vector<Vector_3>& oriented)
+{
+  ASSERT_FALSE(oriented.empty());
+  EXPECT_TRUE(is_unit(oriented.front())) << oriented.front();
+  for (const Vector_3& n : oriented)
+    EXPECT_EQ(n, oriented.front());
+}
+
 } // namespace
 
 TEST(BadInput, EmptyRangeReturnsEnd)
@@ -135,8 +144,7 @@ TEST(BadInput, AllPointsIdentical)
   std::size_t unoriented = 1;
   const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
   EXPECT_EQ(unoriented, 0u);
-  for (const Vector_3& n : oriented)
-    EXPECT_EQ(n, oriented.front());
+  expect_one_common_unit_normal(oriented);
 }
 
 TEST(BadInput, CollinearPoints)
@@ -151,11 +159,7 @@ TEST(BadInput, CollinearPoints)
   std::size_t unoriented = 1;
   const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
   EXPECT_EQ(unoriented, 0u);
-  for (const Vector_3& n : oriented)
-  {
-    EXPECT_TRUE(is_unit(n));
-    EXPECT_EQ(n, oriented.front()) << "one line, one side";
-  }
+  expect_one_common_unit_normal(oriented); // one line, one side
 }
 
 TEST(BadInput, FarFromTheOriginGivesTheSameOrientation)
@@ -242,8 +246,7 @@ TEST(Hostile, TwoParallelPlanesCloserThanTheSamplingAreOneSheet)
   std::size_t unoriented = 1;
   const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
   EXPECT_EQ(unoriented, 0u);
-  for (const Vector_3& n : oriented)
-    EXPECT_EQ(n, oriented.front());
+  expect_one_common_unit_normal(oriented);
 }
 
 TEST(Hostile, ThreePointsAreOrientedAlike)

@@ -36,6 +36,7 @@
 //   --output  folder for the results (default for the full run: the doc/ folder of the sources)
 
 #include "ground_truth.h"
+#include "orienters.h"
 #include "peak_memory.h"
 
 #include <CGAL/mst_orient_normals.h>
@@ -63,6 +64,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -70,6 +72,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -161,9 +164,19 @@ bool read_input(const std::string& path, std::vector<Entry>& entries)
   return true;
 }
 
-// Body of `--child TASK IN OUT`. Writes OUT (text: seconds, memory kB, unoriented count) and,
-// for orientations, OUT.signs (one signed char per input point: +1 kept, -1 flipped, 0 not
-// oriented); for "poisson", OUT.off. Returns the exit code.
+// When our orienter's stage observer saw a stage: seconds into the call, points it saw, name.
+struct Stage_time {
+  double seconds = 0.;
+  std::size_t points = 0;
+  std::string name;
+};
+
+// Body of `--child TASK IN OUT`. Writes OUT (text: seconds, memory kB, unoriented count, then
+// for our orienter one line per stage: the seconds since the call began when the stage observer
+// saw it, and its name) and, for orientations, OUT.signs (one signed char per input point: +1
+// kept, -1 flipped, 0 not oriented); for "poisson", OUT.off. Tasks: "mst", "contraction_visibility"
+// (its defaults), "contraction_visibility_all" (every point solved, no subset), "poisson".
+// Returns the exit code.
 int child_main(const std::string& task, const std::string& in_path, const std::string& out_path)
 {
   std::vector<Entry> entries;
@@ -175,6 +188,12 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
   const auto np = CGAL::parameters::point_map(Entry_point_map()).normal_map(Entry_normal_map());
 
   CGAL::Real_timer timer;
+  std::vector<Stage_time> stages;
+  const CGAL::Orient_by_contraction_visibility::internal::Stage_observer observe(
+      [&](const char* stage, const std::vector<Point_3>& points, const std::vector<Vector_3>&) {
+        stages.push_back({timer.time(), points.size(), stage});
+      });
+  const auto ours_np = CGAL::parameters::stage_observer(observe).point_map(Entry_point_map()).normal_map(Entry_normal_map());
   timer.start();
   std::vector<Entry>::iterator unoriented = entries.end();
   Mesh reconstruction;
@@ -182,7 +201,10 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
   if (task == "mst") {
     unoriented = CGAL::mst_orient_normals(entries, k_normals, np);
   } else if (task == "contraction_visibility") {
-    unoriented = CGAL::orient_by_contraction_visibility(entries, np);
+    unoriented = CGAL::orient_by_contraction_visibility(entries, ours_np);
+  } else if (task == "contraction_visibility_all") {
+    unoriented = CGAL::orient_by_contraction_visibility(
+        entries, ours_np.maximum_number_of_solved_points(std::numeric_limits<std::size_t>::max()));
   } else if (task == "poisson") {
     const double spacing = CGAL::compute_average_spacing<gt::Concurrency_tag>(entries, 6, np);
     ok = CGAL::poisson_surface_reconstruction_delaunay(entries.begin(), entries.end(), Entry_point_map(),
@@ -196,6 +218,7 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
 
   std::ofstream out(out_path);
   out << timer.time() << ' ' << extra_kb << ' ' << (entries.end() - unoriented) << '\n';
+  for (const Stage_time& stage : stages) out << stage.seconds << ' ' << stage.points << ' ' << stage.name << '\n';
   if (task == "poisson") {
     if (!ok || !CGAL::IO::write_polygon_mesh(out_path + ".off", reconstruction, CGAL::parameters::stream_precision(17)))
       return 4;
@@ -220,6 +243,7 @@ struct Child_result {
   double seconds = 0.;
   double memory_mb = 0.;
   std::size_t unoriented = 0;
+  std::vector<Stage_time> stages;  // ours
   std::vector<Vector_3> normals;  // orientations: the oriented normals in input order
   Mesh mesh;                      // poisson: the reconstruction
 };
@@ -289,6 +313,8 @@ Child_result run_child(const std::string& task, const std::vector<Point_3>& poin
   std::ifstream summary(out);
   double kb = 0.;
   if (r.error.empty() && !(summary >> r.seconds >> kb >> r.unoriented)) r.error = "no result";
+  for (Stage_time stage; summary >> stage.seconds >> stage.points && std::getline(summary >> std::ws, stage.name);)
+    r.stages.push_back(stage);
   r.memory_mb = kb / 1024.;
   if (r.error.empty() && task == "poisson") {
     if (!gt::load_mesh(out + ".off", r.mesh)) r.error = "empty reconstruction";
@@ -380,6 +406,7 @@ struct Orientation {
   std::string error;
   double outward = 0., consistent = 0., seconds = 0., memory_mb = 0.;
   std::size_t unoriented = 0;
+  std::vector<Stage_time> stages;  // ours
   std::vector<Vector_3> normals;
 };
 
@@ -388,14 +415,19 @@ struct Orientation {
 struct Method {
   std::string task, label, title;
   double accuracy_timeout;  // seconds per accuracy case before the child is killed ("timeout")
+  double scale_timeout;     // the same for a scale row
 };
 
 // MST and ours, at the indices below in every row; main appends Open3D when its module imports.
-std::vector<Method> g_methods = {{"mst", "MST", "mst_orient_normals", 1800},
-                                 {"contraction_visibility", "ours", "orient_by_contraction_visibility", 1800}};
+std::vector<Method> g_methods = {{"mst", "MST", "mst_orient_normals", 1800, 7200},
+                                 {"contraction_visibility", "ours", "orient_by_contraction_visibility", 1800, 7200}};
 // Open3D takes minutes on flat sheets (145 s on the 30K-point plate, 808 s at 50K, where the
 // others take seconds): capped so that the full run stays near an hour.
-const double open3d_accuracy_timeout = 60;
+const double open3d_accuracy_timeout = 60, open3d_scale_timeout = 600;
+// Ours with every point solved (the paper's formulation, no subset), in the scale rows up to this size.
+const Method g_all_solved = {"contraction_visibility_all", "ours, all solved",
+                             "orient_by_contraction_visibility, every point solved", 1800, 7200};
+const std::size_t all_solved_up_to = 1000000;
 const std::size_t mst_index = 0, ours_index = 1;
 
 // Orients normals with method in a child process and scores the result.
@@ -409,6 +441,7 @@ Orientation orient(const Method& method, const gt::Sample& s, const std::vector<
   o.seconds = r.seconds;
   o.memory_mb = r.memory_mb;
   o.unoriented = r.unoriented;
+  o.stages = r.stages;
   o.outward = gt::outward_share(r.normals, s.true_normals);
   o.consistent = gt::consistent_share(r.normals, s.true_normals);
   o.normals = std::move(r.normals);
@@ -515,6 +548,8 @@ struct Scale_row {
   std::size_t n = 0;
   double estimation_seconds = 0.;
   std::vector<Orientation> results;  // one per g_methods
+  Orientation all_solved;            // g_all_solved; not ok (not run) above all_solved_up_to
+  double agreement = 0.;             // share of points where ours and all_solved agree in sign
 };
 
 std::vector<Vector_3> estimate(const std::string& estimator, const std::vector<Point_3>& points)
@@ -692,13 +727,25 @@ std::vector<Scale_row> run_scale(const Model& model, const std::vector<std::size
     row.estimation_seconds = timer.time();
     std::cerr << "[scale] " << model.name << " n=" << n << ":";
     for (const Method& m : g_methods) {
-      row.results.push_back(orient(m, s, normals, 7200));
-      Orientation& o = row.results.back();
-      std::cerr << " " << m.label << " " << seconds(o) << " s " << megabytes(o) << " MB";
+      row.results.push_back(orient(m, s, normals, m.scale_timeout));
+      const Orientation& o = row.results.back();
+      std::cerr << " " << m.label << " " << seconds(o) << " s " << megabytes(o) << " MB " << percent(o, o.outward) << " %";
+    }
+    if (n <= all_solved_up_to) {
+      row.all_solved = orient(g_all_solved, s, normals, g_all_solved.scale_timeout);
+      const Orientation &all = row.all_solved, &ours = row.results[ours_index];
+      if (all.ok && ours.ok) row.agreement = 1. - double(orienters::sign_differences(all.normals, ours.normals)) / double(n);
+      std::cerr << " " << g_all_solved.label << " " << seconds(all) << " s " << megabytes(all) << " MB "
+                << percent(all, all.outward) << " %";
+    } else {
+      row.all_solved.error = "not run";
+    }
+    std::cerr << std::endl;
+    for (Orientation& o : row.results) {
       o.normals.clear();
       o.normals.shrink_to_fit();
     }
-    std::cerr << std::endl;
+    row.all_solved.normals.clear();
     rows.push_back(std::move(row));
   }
   return rows;
@@ -818,6 +865,60 @@ std::string scale_table(const std::vector<Scale_row>& rows)
     for (const Orientation& o : r.results)
       t << " " << seconds(o) << " | " << megabytes(o) << " | " << percent(o, o.outward) << " |";
     t << "\n";
+  }
+  return t.str();
+}
+
+// Seconds from stage `from` to stage `to` as the stage observer saw them; "" is the start of the
+// call as `from` and its end as `to`.
+std::string stage_interval(const Orientation& o, const std::string& from, const std::string& to)
+{
+  const auto at = [&](const std::string& name, double call_boundary) {
+    if (name.empty()) return call_boundary;
+    for (const Stage_time& s : o.stages)
+      if (s.name == name) return s.seconds;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const double begin = at(from, 0.), end = at(to, o.seconds);
+  return o.ok && !std::isnan(begin) && !std::isnan(end) ? fixed(end - begin, 2) : "-";
+}
+
+std::size_t solved_points(const Orientation& o)
+{
+  for (const Stage_time& s : o.stages)
+    if (s.name == "solved") return s.points;
+  return 0;
+}
+
+std::string microseconds_per_point(const Orientation& o, std::size_t n)
+{
+  return o.ok ? fixed(1e6 * o.seconds / double(n), 2) : "-";
+}
+
+// Our orienter's time per stage, with and without a solved subset, beside MST's total.
+std::string stage_table(const std::vector<Scale_row>& rows)
+{
+  const Orientation* none = nullptr;
+  std::ostringstream t;
+  t << "| n | run | solved points | prepare | neighbours + contraction | visibility votes | smoothings | "
+       "carrying signs | writing | total s | µs / point | MST s | MST µs / point | time / MST | memory / MST | "
+       "outward % | agreement with all solved % |\n"
+    << rule(2, 15);
+  for (const auto& r : rows) {
+    const Orientation& mst = r.results[mst_index];
+    for (const Orientation* o : {&r.results[ours_index], r.all_solved.ok ? &r.all_solved : none}) {
+      if (!o) continue;
+      const bool ratios = o->ok && mst.ok && mst.seconds > 0. && mst.memory_mb > 0.;
+      t << "| " << r.n << " | " << (o == &r.all_solved ? g_all_solved.label : std::string("ours")) << " | "
+        << solved_points(*o) << " | " << stage_interval(*o, "", "input") << " | "
+        << stage_interval(*o, "input", "contracted") << " | " << stage_interval(*o, "contracted", "voted") << " | "
+        << stage_interval(*o, "voted", "solved") << " | " << stage_interval(*o, "solved", "output") << " | "
+        << stage_interval(*o, "output", "") << " | " << seconds(*o) << " | " << microseconds_per_point(*o, r.n)
+        << " | " << seconds(mst) << " | " << microseconds_per_point(mst, r.n) << " | "
+        << (ratios ? fixed(o->seconds / mst.seconds, 2) : "-") << " | "
+        << (ratios ? fixed(o->memory_mb / mst.memory_mb, 2) : "-") << " | " << percent(*o, o->outward) << " | "
+        << (o == &r.all_solved ? "" : r.all_solved.ok ? fixed(100. * r.agreement, 2) : "-") << " |\n";
+    }
   }
   return t.str();
 }
@@ -955,7 +1056,8 @@ int main(int argc, char** argv)
 
   const std::string open3d = open3d_version();
   if (!open3d.empty())
-    g_methods.push_back({"open3d", "Open3D", "Open3D orient_normals_consistent_tangent_plane", open3d_accuracy_timeout});
+    g_methods.push_back({"open3d", "Open3D", "Open3D orient_normals_consistent_tangent_plane", open3d_accuracy_timeout,
+                         open3d_scale_timeout});
   const std::string open3d_note =
       open3d.empty() ? "Open3D was not installed (`" OPEN3D_PYTHON " -c \"import open3d\"` failed; Debian: "
                        "python3-open3d): no Open3D column.\n"
@@ -1032,6 +1134,7 @@ int main(int argc, char** argv)
   const std::string accuracy_md = accuracy_table(accuracy, !opt.quick);
   const std::string poisson_md = poisson_table(poisson);
   const std::string scale_md = scale_table(scale);
+  const std::string stage_md = stage_table(scale);
   const std::string models_md = models_table.str();
   const std::string pictures_legend =
       "The very normals scored above, rendered by `orient_points --normals input --method none --render`: "
@@ -1042,7 +1145,7 @@ int main(int argc, char** argv)
     std::cout << open3d_note << "\n## Orientation (" << n << " points unless sparse, PCA normals k = " << k_normals
               << ")\n\n" << accuracy_md
               << "\n## Poisson reconstruction: distance to the true mesh, % of its bbox diagonal\n\n" << poisson_md
-              << "\n## Scale (" << scale_model << ", clean)\n\n" << scale_md;
+              << "\n## Scale (" << scale_model << ", clean)\n\n" << scale_md << "\n" << stage_md;
     if (pictures) std::cout << "\n## Pictures (in " << opt.output << ")\n\n" << pictures_legend << pictures_md;
   } else {
     const std::string md_path = opt.output + "/benchmark_results.md";
@@ -1069,7 +1172,9 @@ int main(int argc, char** argv)
        << "module count. A process may use at "
        << "most the memory available when it starts (RLIMIT_AS): beyond, the run is reported as failed.\n\n"
        << "## Models\n\n" << models_md
-       << "\n## Summary: mean over models\n\n" << summary_table(accuracy, defects, estimators)
+       << "\n## Summary: mean over models\n\n"
+       << "A failed or timed-out run counts as 0 % outward in the mean and the worst case (the tables below "
+       << "say which runs failed).\n\n" << summary_table(accuracy, defects, estimators)
        << "\nCases where orient_by_contraction_visibility is more than 0.5 points below mst_orient_normals:\n\n" << below_mst(accuracy)
        << "\n## Orientation accuracy\n\n" << accuracy_md
        << "\n![accuracy against noise](benchmark_accuracy_noise.png)\n\n"
@@ -1081,7 +1186,17 @@ int main(int argc, char** argv)
        << "the mean of both mean point-to-surface distances. Open meshes (blade, blobby_3cc) cost even true "
        << "normals some distance: Poisson closes them.\n\n"
        << poisson_md << "\n## Scale\n\n" << scale_model << ", clean samples, PCA normals (k = " << k_normals
-       << ").\n\n" << scale_md << "\n![time and memory against size](benchmark_scale.png)\n"
+       << ").\n\n" << scale_md << "\n![time and memory against size](benchmark_scale.png)\n\n"
+       << "### Time per stage of orient_by_contraction_visibility\n\n"
+       << "Seconds between the calls of its `stage_observer` in the same runs: prepare (reading the range, "
+       << "merging duplicates, the normalized frame, choosing the solved subset), neighbours + contraction "
+       << "(kNN, eq. 3, the Laplacian's symbolic analysis, one factorisation and solve), visibility votes "
+       << "(hidden point removal from 14 viewpoints), smoothings (eq. 4 and 5 for each confidence scale), "
+       << "carrying signs (every point not solved, one kNN query each), writing (normals back into the range). "
+       << "\"" << g_all_solved.label << "\": the same input with `maximum_number_of_solved_points` unlimited "
+       << "(the paper's formulation), up to " << all_solved_up_to << " points; agreement: share of points "
+       << "oriented alike by both runs. Ratios: ours over mst_orient_normals in the same row.\n\n"
+       << stage_md
        << "\n## Pictures\n\n" << pictures_legend << pictures_md;
     if (!md) fail("cannot write " + md_path);
     std::cerr << "wrote " << md_path << std::endl;

@@ -393,6 +393,7 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
                       .attraction_weight(o.attraction_weight)
                       .hpr_radius_exponent(o.hpr_exponent)
                       .confidence_weight_scales(o.confidence_scales)
+                      .maximum_number_of_solved_points(o.solved_points)
                       .callback(progress);
     with_contraction_weight(np, o, [&](const auto& full_np) {
       const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work, full_np);

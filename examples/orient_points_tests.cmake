@@ -22,7 +22,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # Normals and methods.
     normals_pca normals_input normals_input_drop non_finite_points method_mst method_none
     # The orienter's parameters.
-    confidence viewpoints_6 viewpoints_26 viewpoints_file weights
+    confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
     # Poisson and picture.
     reconstruct_off reconstruct_ply reconstruct_obj render render_back_facing
     # stderr.
@@ -33,7 +33,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_output_extension error_output_folder_missing error_two_inputs error_missing_value
     error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
     error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
-    error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_viewpoints_7 error_viewpoints_both
+    error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_solved_points_zero error_solved_points_text error_viewpoints_7 error_viewpoints_both
     error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
     error_normals_input_without_normals error_normals_unknown error_method_unknown error_mst_option_with_cv
     error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
@@ -227,6 +227,10 @@ elseif(CASE STREQUAL "viewpoints_file")
     message(FATAL_ERROR "stderr does not report 8 viewpoints:\n${err}")
   endif()
 
+elseif(CASE STREQUAL "solved_points")
+  sphere(sphere.xyz 3000)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --solved-points 800
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --min-outward 0.99)
 elseif(CASE STREQUAL "weights")
   sphere(sphere.xyz 1500)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --neighbors 12 --attraction-weight 3
@@ -403,6 +407,12 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "confidence_scales_zero")
     set(args "${IN}" ${targets} --confidence-scales 1,0)
     set(expect "--confidence-scales must list positive numbers")
+  elseif(name STREQUAL "solved_points_zero")
+    set(args "${IN}" ${targets} --solved-points 0)
+    set(expect "--solved-points must be between 1")
+  elseif(name STREQUAL "solved_points_text")
+    set(args "${IN}" ${targets} --solved-points some)
+    set(expect "--solved-points expects a whole number")
   elseif(name STREQUAL "hpr_negative")
     set(args "${IN}" ${targets} --hpr-exponent -1)
     set(expect "--hpr-exponent must be positive")

@@ -188,6 +188,10 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
   };
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_neighbors(0)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_neighbors(-3)), std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().maximum_number_of_solved_points(0)),
+               std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().maximum_number_of_solved_points(-5)),
+               std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().attraction_weight(0.)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().contraction_weight(-1.)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(not_a_number)), std::invalid_argument);

@@ -55,6 +55,26 @@ TEST(EndToEnd, ThinPlateKeepsItsTwoSheetsApart)
   EXPECT_GE(outward_after_orientation(plate, 10), 0.97);
 }
 
+TEST(EndToEnd, SolvingASubsetOrientsTheRestLikeTheWhole)
+{
+  const shapes::Sample torus = shapes::torus(20000, Point_3(0, 0, 0), 1., 0.3, 2);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(torus.points, 18);
+  const std::vector<Vector_3> whole = orienters::contraction_visibility(torus.points, normals);
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> from_subset = orienters::contraction_visibility(
+    torus.points, normals, &unoriented, CGAL::parameters::maximum_number_of_solved_points(3000));
+  EXPECT_EQ(unoriented, 0u);
+  EXPECT_GE(ground_truth::outward_share(from_subset, torus.true_normals), 0.995);
+  EXPECT_LE(orienters::sign_differences(from_subset, whole), torus.points.size() / 200);
+
+  // Nearby sheets: carried signs must not leak to the other side.
+  const shapes::Sample plate = shapes::plate(30000, 0.04, 6);
+  const std::vector<Vector_3> plate_oriented = orienters::contraction_visibility(
+    plate.points, ground_truth::pca_normals(plate.points, 10), nullptr,
+    CGAL::parameters::maximum_number_of_solved_points(10000));
+  EXPECT_GE(ground_truth::outward_share(plate_oriented, plate.true_normals), 0.97);
+}
+
 TEST(EndToEnd, PlanarPatchComesOutOnOneSide)
 {
   std::mt19937 random(7);
@@ -125,24 +145,28 @@ TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
 {
   const shapes::Sample s = shapes::sphere(2000, Point_3(0, 0, 0), 1., 11);
   const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  std::size_t total_calls = 0;
-  orienters::contraction_visibility(s.points, normals, nullptr,
-                                    CGAL::parameters::orientation_parameters().callback(
-                                      std::function<bool(double)>([&](double) { return ++total_calls, true; })));
-  // The last call reports 1 after everything is written: cancelling there is too late by design.
-  for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
+  // Every point solved, then a subset solved and the signs carried to the rest.
+  for (std::size_t solved : {std::size_t(2000), std::size_t(500)})
   {
-    std::vector<orienters::Indexed_point> data = orienters::indexed(s.points, normals);
-    const std::vector<orienters::Indexed_point> before = data;
-    std::size_t calls = 0;
-    const auto result = CGAL::orient_by_contraction_visibility(
-      data, CGAL::parameters::orientation_parameters()
-              .point_map(orienters::Point_map())
-              .normal_map(orienters::Normal_map())
-              .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));
-    EXPECT_EQ(result, data.begin()) << cancel_at;
-    EXPECT_EQ(data, before) << cancel_at;
-    EXPECT_EQ(calls, cancel_at);
+    std::size_t total_calls = 0;
+    orienters::contraction_visibility(s.points, normals, nullptr,
+                                      CGAL::parameters::maximum_number_of_solved_points(solved).callback(
+                                        std::function<bool(double)>([&](double) { return ++total_calls, true; })));
+    // The last call reports 1 after everything is written: cancelling there is too late by design.
+    for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
+    {
+      std::vector<orienters::Indexed_point> data = orienters::indexed(s.points, normals);
+      const std::vector<orienters::Indexed_point> before = data;
+      std::size_t calls = 0;
+      const auto result = CGAL::orient_by_contraction_visibility(
+        data, CGAL::parameters::maximum_number_of_solved_points(solved)
+                .point_map(orienters::Point_map())
+                .normal_map(orienters::Normal_map())
+                .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));
+      EXPECT_EQ(result, data.begin()) << cancel_at << " of " << total_calls << ", " << solved << " solved";
+      EXPECT_EQ(data, before) << cancel_at;
+      EXPECT_EQ(calls, cancel_at);
+    }
   }
 }
 
@@ -169,9 +193,30 @@ TEST(StageObserver, SeesEveryStageInOrderAndTheOutputIsTheResult)
         if (stages.back() == "output")
           observed_output = n;
       })));
-  EXPECT_EQ(stages, (std::vector<std::string>{"input", "contracted", "voted", "first smoothing", "output"}));
+  EXPECT_EQ(stages,
+            (std::vector<std::string>{"input", "contracted", "voted", "first smoothing", "solved", "output"}));
   EXPECT_GT(contracted_moved, s.points.size() / 2) << "the contracted points are reported, not the input";
   ASSERT_EQ(observed_output.size(), oriented.size());
   for (std::size_t i = 0; i < oriented.size(); ++i)
     EXPECT_GT(observed_output[i] * oriented[i], 0.);
+}
+
+TEST(StageObserver, StagesUpToSolvedSeeTheSubsetAndOutputSeesEveryPoint)
+{
+  const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 12);
+  std::vector<std::pair<std::string, std::size_t> > seen;
+  orienters::contraction_visibility(
+    s.points, ground_truth::pca_normals(s.points, 18), nullptr,
+    CGAL::parameters::maximum_number_of_solved_points(1000).stage_observer(
+      CGAL::Orient_by_contraction_visibility::internal::Stage_observer(
+        [&](const char* stage, const std::vector<Point_3>& where, const std::vector<Vector_3>&) {
+          seen.emplace_back(stage, where.size());
+        })));
+  ASSERT_EQ(seen.size(), 6u);
+  for (std::size_t t = 0; t + 1 < seen.size(); ++t)
+  {
+    EXPECT_EQ(seen[t].second, seen[0].second) << seen[t].first;
+    EXPECT_NEAR(double(seen[t].second), 1000., 150.) << seen[t].first;
+  }
+  EXPECT_EQ(seen.back(), (std::pair<std::string, std::size_t>("output", 3000)));
 }

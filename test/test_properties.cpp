@@ -162,10 +162,12 @@ TEST_F(Properties, ArbitraryRotationsKeepClosedSurfacesOutward)
   }
 }
 
-TEST_F(Properties, PermutingTheInputPermutesTheOutput)
+/// Orients `input` and a random permutation of it with `np`: the same signs.
+template <typename NamedParameters>
+void expect_permutation_invariance(const Random_input& input, std::mt19937& random, const NamedParameters& np)
 {
-  const Random_input input = random_input(random);
-  const std::vector<Vector_3> reference = orienters::contraction_visibility(input.sample.points, input.unoriented);
+  const std::vector<Vector_3> reference =
+    orienters::contraction_visibility(input.sample.points, input.unoriented, nullptr, np);
   std::vector<std::size_t> order(input.sample.points.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::shuffle(order.begin(), order.end(), random);
@@ -176,11 +178,23 @@ TEST_F(Properties, PermutingTheInputPermutesTheOutput)
     shuffled.push_back(input.sample.points[i]);
     shuffled_normals.push_back(input.unoriented[i]);
   }
-  const std::vector<Vector_3> oriented = orienters::contraction_visibility(shuffled, shuffled_normals);
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(shuffled, shuffled_normals, nullptr, np);
   std::vector<Vector_3> unshuffled(oriented.size());
   for (std::size_t k = 0; k < order.size(); ++k)
     unshuffled[order[k]] = oriented[k];
   expect_same_signs(unshuffled, reference);
+}
+
+TEST_F(Properties, PermutingTheInputPermutesTheOutput)
+{
+  expect_permutation_invariance(random_input(random), random, CGAL::parameters::orientation_parameters());
+}
+
+TEST_F(Properties, PermutingTheInputPermutesTheOutputWhenASubsetIsSolved)
+{
+  // The solved subset is chosen by coordinates, not by position in the range.
+  expect_permutation_invariance(random_input(random), random,
+                                CGAL::parameters::maximum_number_of_solved_points(1500));
 }
 
 TEST_F(Properties, DuplicatingTheSetGivesEveryCopyItsTwinsNormal)

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
 using internal::Point;
@@ -307,4 +309,86 @@ TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)
   const std::vector<Point> across = {Point(0, 0, 0), Point(0, 0, 0.01)};
   const std::vector<Vector> up = {Vector(0, 0, 1), Vector(0, 0, 1)};
   EXPECT_TRUE(internal::reliable_edges(pair, across, up).empty());
+}
+
+TEST(SolvedSubset, AllPointsUpToTheLimitThenAboutTheLimitWhateverTheOrder)
+{
+  const shapes::Sample s = shapes::sphere(20000, Point(0, 0, 0), 1., 31);
+  std::vector<std::array<double, 3> > c = coordinates_of(s.points);
+  EXPECT_EQ(internal::solved_subset(c, 20000).size(), 20000u);
+  const std::vector<std::size_t> solved = internal::solved_subset(c, 2000);
+  EXPECT_NEAR(double(solved.size()), 2000., 200.); // about 4.5 standard deviations
+  EXPECT_TRUE(std::is_sorted(solved.begin(), solved.end()));
+  std::set<std::array<double, 3> > chosen;
+  for (std::size_t i : solved)
+    chosen.insert(c[i]);
+  std::reverse(c.begin(), c.end());
+  std::set<std::array<double, 3> > chosen_reversed;
+  for (std::size_t i : internal::solved_subset(c, 2000))
+    chosen_reversed.insert(c[i]);
+  EXPECT_EQ(chosen, chosen_reversed);
+  EXPECT_EQ(internal::coordinate_hash({{-0., 1., 2.}}), internal::coordinate_hash({{0., 1., 2.}}));
+  EXPECT_GE(internal::solved_subset(c, 1).size(), 1u);
+}
+
+TEST(SolvedSubset, CarriedSignsFollowTheSolvedPointsAcrossNearbySheets)
+{
+  // A thin plate: each unsolved point must take the sign of its own sheet, not of the one below.
+  const shapes::Sample s = shapes::plate(30000, 0.03, 32);
+  const std::vector<Point> points = normalized(s.points);
+  std::mt19937 random(33);
+  std::vector<Vector> unoriented;
+  for (const Vector& n : s.true_normals)
+    unoriented.push_back(random() % 2 ? n : -n);
+  const std::vector<std::size_t> solved = internal::solved_subset(coordinates_of(points), 3000);
+  std::vector<Vector> solved_oriented;
+  std::vector<int> solved_votes;
+  for (std::size_t i : solved)
+  {
+    solved_oriented.push_back(s.true_normals[i]);
+    solved_votes.push_back(int(i % 7));
+  }
+  std::vector<Vector> oriented;
+  std::vector<int> votes;
+  ASSERT_TRUE(internal::carry_orientation<CGAL::Parallel_tag>(points, unoriented, solved, solved_oriented,
+                                                              solved_votes, 10, nullptr, oriented, votes));
+  // On the two large faces (the four sides, 0.03 high, hold almost no solved point: no neighbour
+  // there has a normal to agree with).
+  std::size_t on_sheets = 0, outward = 0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (s.true_normals[i].z() != 0.)
+    {
+      ++on_sheets;
+      outward += oriented[i] * s.true_normals[i] > 0.;
+    }
+  EXPECT_GT(double(outward), 0.995 * double(on_sheets));
+  for (std::size_t t = 0; t < solved.size(); ++t)
+    ASSERT_EQ(votes[solved[t]], solved_votes[t]);
+  std::size_t nonzero = 0;
+  for (int v : votes)
+    nonzero += v != 0;
+  EXPECT_GT(nonzero, points.size() / 2) << "carried points get the votes of solved ones";
+
+  std::vector<Vector> sequential;
+  std::vector<int> sequential_votes;
+  internal::carry_orientation<CGAL::Sequential_tag>(points, unoriented, solved, solved_oriented, solved_votes, 10,
+                                                    nullptr, sequential, sequential_votes);
+  EXPECT_EQ(sequential, oriented);
+  EXPECT_EQ(sequential_votes, votes);
+}
+
+TEST(SolvedSubset, CancelStopsCarrying)
+{
+  const shapes::Sample s = shapes::sphere(300000, Point(0, 0, 0), 1., 34);
+  const std::vector<std::size_t> solved = internal::solved_subset(coordinates_of(s.points), 1000);
+  std::vector<Vector> solved_oriented;
+  for (std::size_t i : solved)
+    solved_oriented.push_back(s.true_normals[i]);
+  std::vector<Vector> oriented;
+  std::vector<int> votes;
+  std::size_t calls = 0;
+  EXPECT_FALSE(internal::carry_orientation<CGAL::Sequential_tag>(
+    s.points, s.true_normals, solved, solved_oriented, std::vector<int>(solved.size(), 1), 10,
+    [&](double) { return ++calls < 2; }, oriented, votes));
+  EXPECT_EQ(calls, 2u);
 }

@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -46,6 +47,7 @@ struct Options
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
   std::optional<double> contraction_weight;
   std::vector<double> confidence_scales = CGAL::Orient_by_contraction_visibility::Defaults::confidence_weight_scales();
+  std::size_t solved_points = CGAL::Orient_by_contraction_visibility::Defaults::maximum_number_of_solved_points;
 
   // CGAL::mst_orient_normals()
   std::size_t mst_neighbors = 18;
@@ -127,6 +129,9 @@ Orientation:
   --confidence-scales A,B..  scales a of the first smoothing's weights
                              W(c) = a c^2 to try, the most consistent result
                              kept (default @CS@; 1 alone is the paper's)
+  --solved-points N|all      solve the method on at most N points and carry
+                             the signs to the others (default @SP@); all:
+                             solve every point, as the paper does
   mst:
   --mst-neighbors K          neighbours of the Riemannian graph (default 18,
                              at least 2)
@@ -154,6 +159,7 @@ PICTURE file created or overwritten.
   for(double a : D::confidence_weight_scales())
     scales += (scales.empty() ? "" : ",") + number(a);
   fill("@CS@", scales);
+  fill("@SP@", std::to_string(D::maximum_number_of_solved_points));
   return text;
 }
 
@@ -222,7 +228,7 @@ inline Options parse_options(int argc, char** argv)
   Options o;
   bool given_viewpoints = false, given_neighbors = false, given_mst_neighbors = false;
   bool given_size = false, given_view = false, given_up = false, given_ascii = false;
-  bool given_normal_neighbors = false, given_weights = false;
+  bool given_normal_neighbors = false, given_weights = false, given_solved_points = false;
   std::vector<std::string> positional;
 
   for(int i = 1; i < argc; ++i)
@@ -337,6 +343,13 @@ inline Options parse_options(int argc, char** argv)
       }
       given_weights = true;
     }
+    else if(name == "--solved-points")
+    {
+      const std::string v = next();
+      o.solved_points = v == "all" ? (std::numeric_limits<std::size_t>::max)()
+                                   : parse_count(name, v, 1, (std::numeric_limits<std::size_t>::max)());
+      given_solved_points = true;
+    }
     else if(name == "--contraction-weight")
     {
       const double w = parse_double(name, next());
@@ -423,11 +436,11 @@ inline Options parse_options(int argc, char** argv)
   if(given_viewpoints && !o.viewpoints_file.empty())
     throw Error("give either --viewpoints or --viewpoints-file, not both");
   const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() ||
-                          given_weights || o.contraction_weight;
+                          given_weights || o.contraction_weight || given_solved_points;
   if(o.method != Method::contraction_visibility)
   {
     if(cv_options)
-      throw Error("--neighbors, --viewpoints(-file), --hpr-exponent and the weights apply to "
+      throw Error("--neighbors, --viewpoints(-file), --hpr-exponent, --solved-points and the weights apply to "
                   "--method contraction-visibility only");
     if(o.confidence)
       throw Error("--confidence needs --method contraction-visibility (the votes come from it)");

@@ -20,6 +20,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/solved_subset.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -55,6 +56,14 @@ struct Defaults
   /// mean outward share from 89.6 % to 91.3 % (mst_orient_normals: 77.7 %) and
   /// cut the cases more than half a point below mst_orient_normals from 9 to 5.
   static std::vector<double> confidence_weight_scales() { return {1., 0.01}; }
+  /// Larger sets are solved on a subset this size and the signs carried to
+  /// the rest (solved_subset.h). 1M points sampled on CGAL's meshes, PCA
+  /// k = 18 normals, outward share with every point solved / 200K / 100K /
+  /// 50K solved: armadillo 99.9993 / 99.9999 / 99.9999 / 99.93 %, the thin
+  /// blade 99.985 / 99.979 / 99.982 / 99.82 %; time falls from about 3 min
+  /// (armadillo) to 10 s at 100K (doc/benchmark_results.md has the figures of
+  /// an idle machine).
+  static constexpr std::size_t maximum_number_of_solved_points = 100000;
 };
 
 namespace internal {
@@ -104,9 +113,11 @@ void put_confidence(internal_np::Param_not_found, Key&, int) {}
 
 /// Receives the intermediate results of the method (for figures and
 /// debugging): a stage name ("input", "contracted", "voted", "first
-/// smoothing", "output"), points in the normalized frame (the contracted ones
-/// for "contracted") and the normals at that stage. "first smoothing" is
-/// reported for the first confidence weight scale only.
+/// smoothing", "solved", "output"), points in the normalized frame (the
+/// contracted ones for "contracted") and the normals at that stage. The
+/// stages up to "solved" see the solved points only; "output" sees every
+/// distinct point. "first smoothing" is reported for the first confidence
+/// weight scale only.
 typedef std::function<void(const char*, const std::vector<Point>&, const std::vector<Vector>&)> Stage_observer;
 
 /// Progress of the stages, as shares of a typical run's time.
@@ -202,7 +213,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     if (!progress.report(voting_done + (1. - voting_done) * double(s + 1) / double(confidence_weight_scales.size() + 1)))
       return false;
   }
-  report("output", points, oriented);
+  report("solved", points, oriented);
   return true;
 }
 
@@ -264,6 +275,10 @@ inline void check_parameter(bool valid, const char* message)
    which votes a confidence c_i per point; the normals are flipped by the
    votes and the contraction vectors, then smoothed twice with the Laplacian,
    weighted by c_i^2 and by the majority orientation of each connected piece.
+   A set of more than `maximum_number_of_solved_points` distinct points is
+   solved on a subset of that size, chosen by the points' coordinates (not
+   their order), and every other point takes the sign its nearest solved
+   points agree on.
 
    Points with non-finite coordinates, or a zero or non-finite normal, cannot
    be oriented: they are moved to the end of the range, keeping their order
@@ -333,6 +348,15 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamType{a range of positive `double`, not empty}
        \cgalParamDefault{`{1., 0.01}`}
      \cgalParamNEnd
+     \cgalParamNBegin{maximum_number_of_solved_points}
+       \cgalParamDescription{the method is solved on at most this many points; the signs of the
+                             others are carried from their nearest solved points (those kept by the
+                             tangential-favoured distance), which costs one neighbour query per point.
+                             `std::numeric_limits<std::size_t>::max()` solves every point (the
+                             paper's formulation); small values lose accuracy on thin parts}
+       \cgalParamType{`std::size_t`, at least 1}
+       \cgalParamDefault{100000}
+     \cgalParamNEnd
      \cgalParamNBegin{confidence_map}
        \cgalParamDescription{receives the visibility vote c_i of each point (0 for points that
                              cannot be oriented)}
@@ -355,8 +379,10 @@ inline void check_parameter(bool valid, const char* message)
      \cgalParamNBegin{stage_observer}
        \cgalParamDescription{called with each stage's intermediate result, for figures and
                              debugging: the stage name ("input", "contracted", "voted",
-                             "first smoothing", "output"), the points in the normalized frame
-                             (the contracted points for "contracted") and the normals then}
+                             "first smoothing", "solved", "output"), the points in the normalized
+                             frame (the contracted points for "contracted") and the normals then.
+                             The stages up to "solved" see the solved points; "output" sees every
+                             distinct point}
        \cgalParamType{`std::function<void(const char*, const std::vector<Epick::Point_3>&,
                       const std::vector<Epick::Vector_3>&)>`}
        \cgalParamDefault{none}
@@ -374,7 +400,8 @@ inline void check_parameter(bool valid, const char* message)
 
    \throws std::invalid_argument, before anything is read or written, when a
    parameter has an impossible value (k = 0, a non-positive or non-finite
-   weight, a non-finite gamma, an empty or non-finite viewpoint range).
+   weight, a non-finite gamma, an empty or non-finite viewpoint range, no
+   point to solve).
    Bad data (empty range, non-finite coordinates, zero normals, duplicates,
    degenerate configurations) never throws.
 */
@@ -428,6 +455,9 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
                                       "contraction_weight must be positive and finite");
   oriented::internal::check_parameter(std::isfinite(hpr_radius_exponent),
                                       "hpr_radius_exponent must be finite");
+  const auto maximum_solved = choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
+                                               oriented::Defaults::maximum_number_of_solved_points);
+  oriented::internal::check_parameter(maximum_solved >= 1, "maximum_number_of_solved_points must be at least 1");
   const Default_solver default_solver;
   const Solver_traits_type solver_traits =
     choose_parameter(parameters::get_parameter_reference(np, internal_np::sparse_linear_solver), default_solver);
@@ -471,14 +501,38 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     normalized.reserve(locations);
     for (const std::array<double, 3>& c : unique_coordinates)
       normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
-    // Steps 2-7.
+    // Steps 2-7, on a subset of a large set (solved_subset.h).
+    const std::vector<std::size_t> solved =
+      oriented::internal::solved_subset(unique_coordinates, std::size_t(maximum_solved));
+    const bool all_solved = solved.size() == locations;
+    std::vector<Point> subset_points;
+    std::vector<Vector> subset_normals;
+    for (std::size_t i = 0; !all_solved && i < solved.size(); ++i)
+    {
+      subset_points.push_back(normalized[solved[i]]);
+      subset_normals.push_back(unique_normals[solved[i]]);
+    }
+    // Progress: solving takes most of a large set's time, carrying the rest.
+    const double solving_share = all_solved ? 1. : 0.9;
+    const oriented::internal::Progress solving_progress{
+      [&](double done) { return progress.report(solving_share * done); }};
+    std::vector<Vector> solved_oriented;
+    std::vector<int> solved_votes;
+    if (!oriented::internal::orient_normalized<ConcurrencyTag>(
+          all_solved ? normalized : subset_points, all_solved ? unique_normals : subset_normals, std::size_t(k),
+          attraction_weight, oriented::Defaults::contraction_factor,
+          has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
+          confidence_weight_scales, solver_traits, solving_progress, observe, solved_oriented, solved_votes))
+      return points.begin();
     std::vector<Vector> unique_oriented;
     std::vector<int> unique_votes;
-    if (!oriented::internal::orient_normalized<ConcurrencyTag>(
-          normalized, unique_normals, std::size_t(k), attraction_weight, oriented::Defaults::contraction_factor,
-          has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
-          confidence_weight_scales, solver_traits, progress, observe, unique_oriented, unique_votes))
+    if (!oriented::internal::carry_orientation<ConcurrencyTag>(
+          normalized, unique_normals, solved, solved_oriented, solved_votes, std::size_t(k),
+          [&](double done) { return progress.report(solving_share + (1. - solving_share) * done); },
+          unique_oriented, unique_votes))
       return points.begin();
+    if (observe)
+      observe("output", normalized, unique_oriented);
     std::vector<Vector> representative_oriented(coordinates.size());
     votes.resize(coordinates.size());
     for (std::size_t i = 0; i < coordinates.size(); ++i)

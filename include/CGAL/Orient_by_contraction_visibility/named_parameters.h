@@ -33,6 +33,7 @@ enum hpr_radius_exponent_t { hpr_radius_exponent };
 enum confidence_map_t { confidence_map };
 enum confidence_weight_scales_t { confidence_weight_scales };
 enum stage_observer_t { stage_observer };
+enum maximum_number_of_solved_points_t { maximum_number_of_solved_points };
 
 } // namespace internal_np
 
@@ -63,6 +64,8 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(confidence_map_t, confidence_map, confidence_map)
   CGAL_add_named_parameter(confidence_weight_scales_t, confidence_weight_scales, confidence_weight_scales)
   CGAL_add_named_parameter(stage_observer_t, stage_observer, stage_observer)
+  CGAL_add_named_parameter(maximum_number_of_solved_points_t, maximum_number_of_solved_points,
+                           maximum_number_of_solved_points)
 #undef CGAL_add_named_parameter
 };
 
@@ -93,6 +96,7 @@ CGAL_add_orientation_parameter(hpr_radius_exponent_t, hpr_radius_exponent)
 CGAL_add_orientation_parameter(confidence_map_t, confidence_map)
 CGAL_add_orientation_parameter(confidence_weight_scales_t, confidence_weight_scales)
 CGAL_add_orientation_parameter(stage_observer_t, stage_observer)
+CGAL_add_orientation_parameter(maximum_number_of_solved_points_t, maximum_number_of_solved_points)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

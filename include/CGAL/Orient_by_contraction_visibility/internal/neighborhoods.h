@@ -73,6 +73,18 @@ inline double tangential_distance(const Point& pi, const Vector& ni, const Point
 /// Number of neighbours eq. 3 keeps out of k: k/2, and at least one.
 inline std::size_t kept_neighbors(std::size_t k) { return (std::max<std::size_t>)(1, k / 2); }
 
+/// CGAL's kd-tree and k-nearest-neighbour search over indices into a vector
+/// of points (the index is the search's answer, the point its position).
+struct Point_index_search
+{
+  typedef CGAL::Search_traits_3<Kernel> Base_traits;
+  typedef CGAL::Pointer_property_map<Point>::const_type Point_of_index;
+  typedef CGAL::Search_traits_adapter<std::size_t, Point_of_index, Base_traits> Traits;
+  typedef CGAL::Distance_adapter<std::size_t, Point_of_index, CGAL::Euclidean_distance<Base_traits> > Distance;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Knn_search;
+  typedef Knn_search::Tree Tree;
+};
+
 /// Neighbourhoods of `points` (normalized frame) with unit `normals`: k
 /// nearest neighbours by CGAL's kd-tree, filtered by eq. 3, symmetrized. E is
 /// the mean over the points of the mean distance to their k nearest
@@ -82,12 +94,11 @@ Neighborhoods tangential_neighborhoods(const std::vector<Point>& points,
                                        const std::vector<Vector>& normals,
                                        std::size_t k)
 {
-  typedef CGAL::Search_traits_3<Kernel> Base_traits;
-  typedef typename CGAL::Pointer_property_map<Point>::const_type Point_of_index;
-  typedef CGAL::Search_traits_adapter<std::size_t, Point_of_index, Base_traits> Traits;
-  typedef CGAL::Distance_adapter<std::size_t, Point_of_index, CGAL::Euclidean_distance<Base_traits> > Distance;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits, Distance> Knn_search;
-  typedef typename Knn_search::Tree Tree;
+  typedef Point_index_search::Point_of_index Point_of_index;
+  typedef Point_index_search::Traits Traits;
+  typedef Point_index_search::Distance Distance;
+  typedef Point_index_search::Knn_search Knn_search;
+  typedef Point_index_search::Tree Tree;
 
   Neighborhoods result;
   const std::size_t n = points.size();
@@ -114,8 +125,8 @@ Neighborhoods tangential_neighborhoods(const std::vector<Point>& points,
     [&](std::size_t i) {
       // k + 1: the query point itself is among the results (possibly behind duplicates).
       Knn_search search(tree, points[i], static_cast<unsigned int>(k + 1), 0, true, distance);
-      std::vector<std::pair<double, std::size_t> > ranked;
-      ranked.reserve(k + 1);
+      thread_local std::vector<std::pair<double, std::size_t> > ranked; // reused: no allocation per point
+      ranked.clear();
       double distance_sum = 0.;
       for (const auto& hit : search)
       {

@@ -60,9 +60,9 @@ struct Defaults
   /// the rest (solved_subset.h). 1M points sampled on CGAL's meshes, PCA
   /// k = 18 normals, outward share with every point solved / 200K / 100K /
   /// 50K solved: armadillo 99.9993 / 99.9999 / 99.9999 / 99.93 %, the thin
-  /// blade 99.985 / 99.979 / 99.982 / 99.82 %; time falls from about 3 min
-  /// (armadillo) to 10 s at 100K (doc/benchmark_results.md has the figures of
-  /// an idle machine).
+  /// blade 99.985 / 99.979 / 99.982 / 99.82 %. Time on armadillo, 1M points
+  /// (doc/benchmark_results.md): 161.4 s every point solved, 6.09 s with
+  /// 100K; mst_orient_normals 20.6 s.
   static constexpr std::size_t maximum_number_of_solved_points = 100000;
 };
 

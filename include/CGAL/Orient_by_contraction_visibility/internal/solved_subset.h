@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <cstring>
 #include <functional>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -59,8 +60,7 @@ inline std::vector<std::size_t> solved_subset(const std::vector<std::array<doubl
   if (n <= limit)
   {
     solved.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      solved[i] = i;
+    std::iota(solved.begin(), solved.end(), std::size_t(0));
     return solved;
   }
   const double share = double(limit) / double(n); // < 1
@@ -83,9 +83,10 @@ inline std::vector<std::size_t> solved_subset(const std::vector<std::array<doubl
 /// by 1 - D; its vote is the one of the nearest of them by eq. 3. On a plate
 /// whose sheets are as far apart as the solved points (test_stages.cpp), k
 /// candidates instead of 2k orient 96.9 % of the sheets' points right, and
-/// 99.2 % without the weights; 2k with the weights, 100 %. Points are processed in chunks, and
-/// `chunk_done(share done)` is called on the calling thread after each; when
-/// it returns false, carrying stops and false is returned.
+/// 99.2 % without the weights; 2k with the weights, 100 %. Points are
+/// processed in chunks, and `chunk_done(share done)` is called on the calling
+/// thread after each; when it returns false, carrying stops and false is
+/// returned.
 template <typename ConcurrencyTag>
 bool carry_orientation(const std::vector<Point>& points, const std::vector<Vector>& normals,
                        const std::vector<std::size_t>& solved, const std::vector<Vector>& solved_oriented,

@@ -203,6 +203,10 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>{1., 0.})),
                std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoint_agreement_threshold(1.5)),
+               std::invalid_argument);
+  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoint_agreement_threshold(not_a_number)),
+               std::invalid_argument);
   EXPECT_EQ(data, before);
 }
 

@@ -55,6 +55,47 @@ TEST(EndToEnd, ThinPlateKeepsItsTwoSheetsApart)
   EXPECT_GE(outward_after_orientation(plate, 10), 0.97);
 }
 
+TEST(EndToEnd, ANoisyOpenSheetThatTheViewpointsDoNotDecideIsPropagated)
+{
+  // Noise larger than the sampling step: each point's votes follow the noise
+  // layer it lies in, and the two viewpoint groups disagree.
+  const shapes::Sample sheet = shapes::wavy_sheet(5000, 0.15, 0.05, 1);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(sheet.points, 18);
+  std::size_t unoriented = 1;
+  const std::vector<Vector_3> checked = orienters::contraction_visibility(
+    sheet.points, normals, &unoriented, CGAL::parameters::viewpoint_agreement_threshold(0.8));
+  EXPECT_EQ(unoriented, 0u);
+  const double mst = ground_truth::outward_share(orienters::mst(sheet.points, normals, 18), sheet.true_normals);
+  EXPECT_GE(mst, 0.95);
+  EXPECT_GE(ground_truth::outward_share(checked, sheet.true_normals), mst - 0.005);
+  // Without the check the votes leave it split.
+  const double unchecked = ground_truth::outward_share(
+    orienters::contraction_visibility(sheet.points, normals, nullptr,
+                                      CGAL::parameters::viewpoint_agreement_threshold(0.)),
+    sheet.true_normals);
+  EXPECT_LT(unchecked, 0.9);
+#ifdef CGAL_LINKED_WITH_TBB
+  EXPECT_EQ(checked, orienters::contraction_visibility<CGAL::Parallel_tag>(
+                       sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8)));
+  EXPECT_EQ(checked, orienters::contraction_visibility<CGAL::Sequential_tag>(
+                       sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8)));
+#endif
+}
+
+TEST(EndToEnd, TheAgreementCheckKeepsAThinPlateAndASphere)
+{
+  const shapes::Sample plate = shapes::plate(30000, 0.04, 6);
+  const std::vector<Vector_3> plate_oriented = orienters::contraction_visibility(
+    plate.points, ground_truth::pca_normals(plate.points, 10), nullptr,
+    CGAL::parameters::viewpoint_agreement_threshold(0.8));
+  EXPECT_GE(ground_truth::outward_share(plate_oriented, plate.true_normals), 0.97);
+  const shapes::Sample sphere = shapes::sphere(20000, Point_3(1, 2, 3), 2., 1);
+  const std::vector<Vector_3> sphere_oriented = orienters::contraction_visibility(
+    sphere.points, ground_truth::pca_normals(sphere.points, 18), nullptr,
+    CGAL::parameters::viewpoint_agreement_threshold(0.8));
+  EXPECT_GE(ground_truth::outward_share(sphere_oriented, sphere.true_normals), 0.999);
+}
+
 TEST(EndToEnd, SolvingASubsetOrientsTheRestLikeTheWhole)
 {
   const shapes::Sample torus = shapes::torus(20000, Point_3(0, 0, 0), 1., 0.3, 2);

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 #include <set>
 
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
@@ -220,6 +222,95 @@ TEST(VisibilityVoting, CancelStopsBetweenRounds)
   EXPECT_FALSE(internal::visibility_votes<CGAL::Sequential_tag>(
     sphere.points, sphere.points, internal::viewcube_viewpoints(), 1., [&](std::size_t) { return ++calls < 3; }, votes));
   EXPECT_EQ(calls, 3u);
+}
+
+TEST(UndecidedPieces, TheViewcubeSplitsIntoFacesAndCornersAGivenRangeByParity)
+{
+  EXPECT_EQ(internal::viewpoint_groups(14, true),
+            (std::vector<std::size_t>{0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1}));
+  EXPECT_EQ(internal::viewpoint_groups(5, false), (std::vector<std::size_t>{0, 1, 0, 1, 0}));
+}
+
+TEST(UndecidedPieces, GroupVotesAddUpToTheVotesAndEachGroupAloneOrientsASphere)
+{
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
+  std::vector<Point> contracted;
+  std::vector<Vector> unoriented;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+  {
+    contracted.push_back(CGAL::ORIGIN + 0.98 * (sphere.points[i] - CGAL::ORIGIN));
+    unoriented.push_back(i % 2 ? sphere.true_normals[i] : -sphere.true_normals[i]);
+  }
+  std::vector<int> votes;
+  std::vector<std::vector<int> > group_votes;
+  ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
+    sphere.points, contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes,
+    internal::viewpoint_groups(14, true), &group_votes));
+  ASSERT_EQ(group_votes.size(), 2u);
+  for (std::size_t i = 0; i < votes.size(); ++i)
+    EXPECT_EQ(group_votes[0][i] + group_votes[1][i], votes[i]) << i;
+  for (const std::vector<int>& group : group_votes)
+  {
+    const std::vector<Vector> oriented = internal::orient_by_votes(unoriented, sphere.points, contracted, group);
+    std::size_t voted = 0, right = 0;
+    for (std::size_t i = 0; i < group.size(); ++i)
+      if (group[i] != 0)
+      {
+        ++voted;
+        right += oriented[i] * sphere.true_normals[i] > 0.;
+      }
+    // Fewer viewpoints see more points at grazing angles, where HPR may see a contracted point.
+    EXPECT_GT(voted, sphere.points.size() / 3);
+    EXPECT_GE(double(right), 0.99 * double(voted));
+  }
+}
+
+TEST(UndecidedPieces, AgreementIsCountedPerPiece)
+{
+  const std::vector<Vector> a = {Vector(0, 0, 1), Vector(0, 0, 1), Vector(0, 0, 1), Vector(1, 0, 0)};
+  const std::vector<Vector> b = {Vector(0, 0, 1), Vector(0, 0, -1), Vector(0, 1, 1), Vector(-1, 0, 0)};
+  const std::vector<std::size_t> component = {0, 0, 0, 1};
+  const std::vector<double> agreement = internal::agreement_per_piece(a, b, component, 3);
+  EXPECT_DOUBLE_EQ(agreement[0], 2. / 3.);
+  EXPECT_DOUBLE_EQ(agreement[1], 0.);
+  EXPECT_DOUBLE_EQ(agreement[2], 1.) << "an empty piece agrees";
+}
+
+TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearlyOpposed)
+{
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  for (std::size_t i = 0; i < 600; ++i)
+  {
+    points.emplace_back(unit(random), unit(random), 0.);
+    normals.emplace_back(0., 0., i % 3 ? 1. : -1.);
+  }
+  // The piece is the first 500 points; the last 100 are not in it.
+  std::vector<std::size_t> piece(500);
+  std::iota(piece.begin(), piece.end(), std::size_t(0));
+  const auto count_up = [](const std::vector<Vector>& n, std::size_t begin, std::size_t end) {
+    return std::size_t(std::count_if(n.begin() + std::ptrdiff_t(begin), n.begin() + std::ptrdiff_t(end),
+                                     [](const Vector& v) { return v.z() > 0.; }));
+  };
+  // Visibility split half and half: the tree keeps its own sign (its highest point's normal up).
+  std::vector<Vector> oriented(normals);
+  for (std::size_t i = 0; i < 500; ++i)
+    oriented[i] = Vector(0., 0., i % 2 ? 1. : -1.);
+  internal::orient_piece_by_spanning_tree(points, normals, piece, oriented);
+  EXPECT_EQ(count_up(oriented, 0, 500), 500u);
+  EXPECT_EQ(std::vector<Vector>(oriented.begin() + 500, oriented.end()),
+            std::vector<Vector>(normals.begin() + 500, normals.end()));
+  // Visibility down on the whole piece: the tree takes that sign.
+  std::vector<Vector> down(600, Vector(0., 0., -1.));
+  internal::orient_piece_by_spanning_tree(points, normals, piece, down);
+  EXPECT_EQ(count_up(down, 0, 500), 0u);
+  // A piece of no more points than the tree's neighbours keeps the visibility result.
+  std::vector<Vector> small(oriented);
+  internal::orient_piece_by_spanning_tree(points, normals, std::vector<std::size_t>(piece.begin(), piece.begin() + 18),
+                                          small);
+  EXPECT_EQ(small, oriented);
 }
 
 TEST(Smoothing, FlipKeepsTheSignOnAZeroDotProduct)

@@ -20,6 +20,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/undecided_pieces.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/solved_subset.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -64,6 +65,16 @@ struct Defaults
   /// (doc/benchmark_results.md): 161.4 s every point solved, 6.09 s with
   /// 100K; mst_orient_normals 20.6 s.
   static constexpr std::size_t maximum_number_of_solved_points = 100000;
+  /// Pieces on which the viewcube's face centres and its corners, each voting
+  /// alone, agree on less than this share of the points are oriented by a
+  /// minimum spanning tree (undecided_pieces.h); 0 never does. With 0.8, on
+  /// 30K points, PCA k = 18 normals, clean / 0.5 % / 1 % noise (doc/tuning.md,
+  /// "Pieces the viewpoints do not decide"): 50 meshes not in the tuning table,
+  /// mean 86.01 -> 88.00 % (mst_orient_normals 84.49 %), cases more than half a
+  /// point below it 19 -> 9; the tuning table's 48 cases 91.28 -> 91.48 %, 5 -> 3.
+  /// Not the default: it doubles the time on noisy input (bunny00 at 1 % noise
+  /// 4.53 -> 8.96 s) and loses up to 44 points on cases it sends to the tree.
+  static constexpr double viewpoint_agreement_threshold = 0.;
 };
 
 namespace internal {
@@ -130,11 +141,73 @@ constexpr double neighborhoods_done = 0.08;
 constexpr double contraction_done = 0.15;
 constexpr double voting_done = 0.90;
 
+/// Steps 6-7 from the votes: for each scale of the confidence weights, the
+/// visibility-confidence-weighted smoothing (eq. 4), the majority-determined
+/// smoothing (eq. 5) and N_out = Flip(N_in, N_sm). Each piece keeps its most
+/// consistent result. `scale_done(s)` is called after scale s and stops the
+/// smoothing (returning false) when it returns false.
+template <typename SolverTraits>
+bool smooth_votes(Screened_laplacian_solver<SolverTraits>& solver, const Neighbor_graph& graph,
+                  const std::vector<std::size_t>& component, std::size_t number_of_components,
+                  const std::vector<std::pair<std::size_t, std::size_t> >& must_agree,
+                  const std::vector<Point>& points, const std::vector<Point>& contracted,
+                  const std::vector<Vector>& input_normals, const std::vector<int>& votes,
+                  const std::vector<double>& confidence_weight_scales,
+                  const std::function<bool(std::size_t)>& scale_done,
+                  const std::function<void(const std::vector<Vector>&)>& first_smoothing,
+                  std::vector<Vector>& oriented)
+{
+  const std::vector<Vector> voted = orient_by_votes(input_normals, points, contracted, votes);
+  const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
+  int largest_vote = 0;
+  for (int c : votes)
+    largest_vote = (std::max)(largest_vote, std::abs(c));
+  const double majority_confidence = largest_vote > 0 ? double(largest_vote) * double(largest_vote) : 1.;
+  std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
+  oriented = input_normals;
+  for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
+  {
+    std::vector<double> weights(visibility);
+    for (double& w : weights)
+      w *= confidence_weight_scales[s];
+    std::vector<Vector> smoothed;
+    if (!smooth_normals(solver, voted, weights, smoothed))
+      smoothed = voted;
+    const std::vector<Vector> consistent = flip(input_normals, smoothed);
+    if (s == 0 && first_smoothing)
+      first_smoothing(consistent);
+    std::vector<Vector> majority_smoothed;
+    if (!smooth_normals(solver, consistent,
+                        majority_confidences(graph, consistent, component, number_of_components, majority_confidence),
+                        majority_smoothed))
+      majority_smoothed = consistent;
+    const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
+    const std::vector<std::size_t> count = disagreements(must_agree, candidate, component, number_of_components);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (count[component[i]] < fewest_disagreements[component[i]])
+        oriented[i] = candidate[i];
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
+    if (!scale_done(s))
+      return false;
+  }
+  return true;
+}
+
+/// Viewpoints of the method and, for the optional check of undecided pieces
+/// (undecided_pieces.h), the group of each and the agreement threshold (0: no check).
+struct Visibility_setup
+{
+  std::vector<Point> viewpoints;
+  std::vector<std::size_t> viewpoint_group;
+  double agreement_threshold = 0.;
+};
+
 /// The method on orientable points in the normalized frame: N_out, and the votes.
 template <typename ConcurrencyTag, typename SolverTraits>
 bool orient_normalized(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
                        std::size_t number_of_neighbors, double attraction_weight, double contraction_factor,
-                       const double* contraction_weight, const std::vector<Point>& viewpoints,
+                       const double* contraction_weight, const Visibility_setup& visibility,
                        double hpr_radius_exponent, const std::vector<double>& confidence_weight_scales,
                        const SolverTraits& solver_traits, const Progress& progress,
                        const Stage_observer& observe, std::vector<Vector>& oriented, std::vector<int>& votes)
@@ -165,53 +238,49 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return false;
 
   // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
+  const std::vector<Point>& viewpoints = visibility.viewpoints;
   const auto views_done = [&](std::size_t done) {
     return progress.report(contraction_done +
                            (voting_done - contraction_done) * double(done) / double(viewpoints.size()));
   };
-  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, views_done, votes))
+  const bool check_undecided = visibility.agreement_threshold > 0.;
+  std::vector<std::vector<int> > group_votes;
+  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, views_done, votes,
+                                        visibility.viewpoint_group, check_undecided ? &group_votes : nullptr))
     return false;
-  const std::vector<Vector> voted = orient_by_votes(input_normals, points, contracted, votes);
-  report("voted", points, voted);
+  if (observe)
+    observe("voted", points, orient_by_votes(input_normals, points, contracted, votes));
 
-  // For each scale of the confidence weights: the visibility-confidence-
-  // weighted smoothing (eq. 4), the majority-determined smoothing (eq. 5) and
-  // N_out = Flip(N_in, N_sm). Each piece keeps its most consistent result.
-  const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
-  int largest_vote = 0;
-  for (int c : votes)
-    largest_vote = (std::max)(largest_vote, std::abs(c));
-  const double majority_confidence = largest_vote > 0 ? double(largest_vote) * double(largest_vote) : 1.;
+  // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
   const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
     reliable_edges(neighborhoods.graph, points, input_normals);
-  std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
-  oriented = input_normals;
-  for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
+  const std::size_t smoothings = confidence_weight_scales.size() * (check_undecided ? 3 : 1);
+  std::size_t smoothings_done = 0;
+  const auto scale_done = [&](std::size_t) {
+    return progress.report(voting_done + (1. - voting_done) * double(++smoothings_done) / double(smoothings + 1));
+  };
+  if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points, contracted,
+                    input_normals, votes, confidence_weight_scales, scale_done,
+                    [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
+    return false;
+
+  // Optional: pieces on which the two viewpoint groups disagree are propagated.
+  if (check_undecided && group_votes.size() == 2)
   {
-    std::vector<double> weights(visibility);
-    for (double& w : weights)
-      w *= confidence_weight_scales[s];
-    std::vector<Vector> smoothed;
-    if (!smooth_normals(solver, voted, weights, smoothed))
-      smoothed = voted;
-    const std::vector<Vector> consistent = flip(input_normals, smoothed);
-    if (s == 0)
-      report("first smoothing", points, consistent);
-    std::vector<Vector> majority_smoothed;
-    if (!smooth_normals(solver, consistent,
-                        majority_confidences(neighborhoods.graph, consistent, component, number_of_components,
-                                             majority_confidence),
-                        majority_smoothed))
-      majority_smoothed = consistent;
-    const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
-    const std::vector<std::size_t> count = disagreements(must_agree, candidate, component, number_of_components);
+    std::array<std::vector<Vector>, 2> group_oriented;
+    for (std::size_t g = 0; g < 2; ++g)
+      if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points,
+                        contracted, input_normals, group_votes[g], confidence_weight_scales, scale_done,
+                        nullptr, group_oriented[g]))
+        return false;
+    const std::vector<double> agreement =
+      agreement_per_piece(group_oriented[0], group_oriented[1], component, number_of_components);
+    std::vector<std::vector<std::size_t> > undecided(number_of_components);
     for (std::size_t i = 0; i < points.size(); ++i)
-      if (count[component[i]] < fewest_disagreements[component[i]])
-        oriented[i] = candidate[i];
-    for (std::size_t c = 0; c < number_of_components; ++c)
-      fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
-    if (!progress.report(voting_done + (1. - voting_done) * double(s + 1) / double(confidence_weight_scales.size() + 1)))
-      return false;
+      if (agreement[component[i]] < visibility.agreement_threshold)
+        undecided[component[i]].push_back(i);
+    for (const std::vector<std::size_t>& piece : undecided)
+      orient_piece_by_spanning_tree(points, input_normals, piece, oriented);
   }
   report("solved", points, oriented);
   return true;
@@ -357,6 +426,21 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamType{`std::size_t`, at least 1}
        \cgalParamDefault{100000}
      \cgalParamNEnd
+     \cgalParamNBegin{viewpoint_agreement_threshold}
+       \cgalParamDescription{the viewpoints are split in two groups (for the default ones, the 6
+                             face centres and the 8 corners; for a given range, its even and odd
+                             positions) whose votes are smoothed separately; a connected piece of
+                             more than 18 points on which the two results agree on less than this
+                             share of its points is oriented by `mst_orient_normals()` over 18
+                             neighbours instead, keeping that function's sign unless the visibility
+                             result disagrees with it on more than two thirds of the piece. For open
+                             sheets, which have no inside: with 0.8, 10 of the 19 cases more than
+                             half a point below `mst_orient_normals()` among 150 measured on CGAL's
+                             meshes were lifted to it (doc/tuning.md). It costs two more smoothings
+                             per confidence weight scale: up to twice the time on noisy input}
+       \cgalParamType{`double` in [0, 1]}
+       \cgalParamDefault{0: every piece keeps its visibility orientation}
+     \cgalParamNEnd
      \cgalParamNBegin{confidence_map}
        \cgalParamDescription{receives the visibility vote c_i of each point (0 for points that
                              cannot be oriented)}
@@ -401,7 +485,7 @@ inline void check_parameter(bool valid, const char* message)
    \throws std::invalid_argument, before anything is read or written, when a
    parameter has an impossible value (k = 0, a non-positive or non-finite
    weight, a non-finite gamma, an empty or non-finite viewpoint range, no
-   point to solve).
+   point to solve, an agreement threshold outside [0, 1]).
    Bad data (empty range, non-finite coordinates, zero normals, duplicates,
    degenerate configurations) never throws.
 */
@@ -443,8 +527,12 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     choose_parameter(get_parameter(np, internal_np::contraction_weight), 1.);
   const double hpr_radius_exponent = choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent),
                                                       oriented::Defaults::hpr_radius_exponent);
-  const std::vector<Point> viewpoints =
-    oriented::internal::to_internal_viewpoints(get_parameter(np, internal_np::viewpoints));
+  oriented::internal::Visibility_setup visibility;
+  visibility.viewpoints = oriented::internal::to_internal_viewpoints(get_parameter(np, internal_np::viewpoints));
+  visibility.viewpoint_group = oriented::internal::viewpoint_groups(
+    visibility.viewpoints.size(), parameters::is_default_parameter<NamedParameters, internal_np::viewpoints_t>::value);
+  visibility.agreement_threshold = choose_parameter(get_parameter(np, internal_np::viewpoint_agreement_threshold),
+                                                    oriented::Defaults::viewpoint_agreement_threshold);
   const std::vector<double> confidence_weight_scales = oriented::internal::to_scales(
     choose_parameter(get_parameter(np, internal_np::confidence_weight_scales),
                      oriented::Defaults::confidence_weight_scales()));
@@ -455,6 +543,8 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
                                       "contraction_weight must be positive and finite");
   oriented::internal::check_parameter(std::isfinite(hpr_radius_exponent),
                                       "hpr_radius_exponent must be finite");
+  oriented::internal::check_parameter(visibility.agreement_threshold >= 0. && visibility.agreement_threshold <= 1.,
+                                      "viewpoint_agreement_threshold must be in [0, 1]");
   const auto maximum_solved = choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
                                                oriented::Defaults::maximum_number_of_solved_points);
   oriented::internal::check_parameter(maximum_solved >= 1, "maximum_number_of_solved_points must be at least 1");
@@ -521,7 +611,7 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     if (!oriented::internal::orient_normalized<ConcurrencyTag>(
           all_solved ? normalized : subset_points, all_solved ? unique_normals : subset_normals, std::size_t(k),
           attraction_weight, oriented::Defaults::contraction_factor,
-          has_contraction_weight ? &contraction_weight : nullptr, viewpoints, hpr_radius_exponent,
+          has_contraction_weight ? &contraction_weight : nullptr, visibility, hpr_radius_exponent,
           confidence_weight_scales, solver_traits, solving_progress, observe, solved_oriented, solved_votes))
       return points.begin();
     std::vector<Vector> unique_oriented;

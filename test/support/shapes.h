@@ -1,5 +1,6 @@
 // Analytic shapes sampled with their true outward normals, for tests:
-// spheres, tori, an open hemisphere and a thin plate (two close sheets).
+// spheres, tori, an open hemisphere, a thin plate (two close sheets) and a
+// wavy open sheet.
 
 #ifndef ORIENT_TEST_SUPPORT_SHAPES_H
 #define ORIENT_TEST_SUPPORT_SHAPES_H
@@ -89,6 +90,26 @@ inline Sample plate(std::size_t n, double thickness, unsigned seed)
     case 4: s.points.emplace_back(a, 1, b * h); s.true_normals.emplace_back(0, 1, 0); break;
     default: s.points.emplace_back(a, -1, b * h); s.true_normals.emplace_back(0, -1, 0); break;
     }
+  }
+  return s;
+}
+
+/// n points on the open sheet z = a sin(3x) cos(3y) over [-1,1]^2, normals
+/// up, each point moved by `noise` (a length) along a random direction.
+inline Sample wavy_sheet(std::size_t n, double amplitude, double noise, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  Sample s;
+  while (s.points.size() < n)
+  {
+    const double x = unit(random), y = unit(random);
+    const double dzdx = 3. * amplitude * std::cos(3. * x) * std::cos(3. * y);
+    const double dzdy = -3. * amplitude * std::sin(3. * x) * std::sin(3. * y);
+    const Vector_3 up(-dzdx, -dzdy, 1.);
+    s.points.push_back(Point_3(x, y, amplitude * std::sin(3. * x) * std::cos(3. * y)) +
+                       noise * random_direction(random));
+    s.true_normals.push_back(up / std::sqrt(up.squared_length()));
   }
   return s;
 }

@@ -34,6 +34,7 @@ enum confidence_map_t { confidence_map };
 enum confidence_weight_scales_t { confidence_weight_scales };
 enum stage_observer_t { stage_observer };
 enum maximum_number_of_solved_points_t { maximum_number_of_solved_points };
+enum viewpoint_agreement_threshold_t { viewpoint_agreement_threshold };
 
 } // namespace internal_np
 
@@ -66,6 +67,8 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(stage_observer_t, stage_observer, stage_observer)
   CGAL_add_named_parameter(maximum_number_of_solved_points_t, maximum_number_of_solved_points,
                            maximum_number_of_solved_points)
+  CGAL_add_named_parameter(viewpoint_agreement_threshold_t, viewpoint_agreement_threshold,
+                           viewpoint_agreement_threshold)
 #undef CGAL_add_named_parameter
 };
 
@@ -97,6 +100,7 @@ CGAL_add_orientation_parameter(confidence_map_t, confidence_map)
 CGAL_add_orientation_parameter(confidence_weight_scales_t, confidence_weight_scales)
 CGAL_add_orientation_parameter(stage_observer_t, stage_observer)
 CGAL_add_orientation_parameter(maximum_number_of_solved_points_t, maximum_number_of_solved_points)
+CGAL_add_orientation_parameter(viewpoint_agreement_threshold_t, viewpoint_agreement_threshold)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

@@ -47,13 +47,24 @@ inline std::vector<Point> viewcube_viewpoints()
 /// A pair with p_i = s_i (a point the contraction did not move) gets no vote:
 /// its two images are one point, and which of them the hull reports says
 /// nothing about inside and outside.
+/// With `group_votes`, `group_votes[g]` also receives the votes of the
+/// viewpoints v with `group_of_viewpoint[v] == g` alone (undecided_pieces.h).
 template <typename ConcurrencyTag>
 bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>& contracted,
                       const std::vector<Point>& viewpoints, double radius_exponent,
-                      const std::function<bool(std::size_t)>& views_done, std::vector<int>& votes)
+                      const std::function<bool(std::size_t)>& views_done, std::vector<int>& votes,
+                      const std::vector<std::size_t>& group_of_viewpoint = std::vector<std::size_t>(),
+                      std::vector<std::vector<int> >* group_votes = nullptr)
 {
   const std::size_t n = points.size();
   votes.assign(n, 0);
+  if (group_votes)
+  {
+    std::size_t number_of_groups = 0;
+    for (std::size_t g : group_of_viewpoint)
+      number_of_groups = (std::max)(number_of_groups, g + 1);
+    group_votes->assign(number_of_groups, std::vector<int>(n, 0));
+  }
   std::vector<Point> both(points);
   both.insert(both.end(), contracted.begin(), contracted.end());
 
@@ -72,13 +83,23 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
       });
     for (std::size_t v = 0; v < count; ++v)
       for (std::size_t i = 0; i < n; ++i)
-        votes[i] += int(visible[v][i]) - int(visible[v][n + i]);
+      {
+        const int vote = int(visible[v][i]) - int(visible[v][n + i]);
+        votes[i] += vote;
+        if (group_votes)
+          (*group_votes)[group_of_viewpoint[first + v]][i] += vote;
+      }
     if (!views_done(first + count))
       return false;
   }
   for (std::size_t i = 0; i < n; ++i)
     if (points[i] == contracted[i])
+    {
       votes[i] = 0;
+      if (group_votes)
+        for (std::vector<int>& g : *group_votes)
+          g[i] = 0;
+    }
   return true;
 }
 

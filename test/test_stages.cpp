@@ -36,6 +36,46 @@ std::vector<Point> normalized(const std::vector<Point>& points)
   return result;
 }
 
+/// Points with a vote, and those of them that the votes orient outward.
+struct Voted_points
+{
+  std::size_t voted = 0, right = 0;
+};
+
+/// A sphere with an idealised contraction (every point moved 2 % toward the
+/// centre) and unoriented normals flipped on every other point.
+struct Contracted_sphere
+{
+  shapes::Sample sphere;
+  std::vector<Point> contracted;
+  std::vector<Vector> unoriented;
+
+  Voted_points count_voted(const std::vector<int>& votes) const
+  {
+    const std::vector<Vector> oriented = internal::orient_by_votes(unoriented, sphere.points, contracted, votes);
+    Voted_points count;
+    for (std::size_t i = 0; i < votes.size(); ++i)
+      if (votes[i] != 0)
+      {
+        ++count.voted;
+        count.right += oriented[i] * sphere.true_normals[i] > 0.;
+      }
+    return count;
+  }
+};
+
+Contracted_sphere contracted_sphere()
+{
+  Contracted_sphere s;
+  s.sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
+  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
+  {
+    s.contracted.push_back(CGAL::ORIGIN + 0.98 * (s.sphere.points[i] - CGAL::ORIGIN));
+    s.unoriented.push_back(i % 2 ? s.sphere.true_normals[i] : -s.sphere.true_normals[i]);
+  }
+  return s;
+}
+
 double bbox_diagonal(const std::vector<Point>& points)
 {
   const CGAL::Bbox_3 box = CGAL::bbox_3(points.begin(), points.end());
@@ -187,31 +227,15 @@ TEST(HiddenPointRemoval, DegenerateSetsDoNotThrow)
 
 TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
 {
-  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
-  // An idealised contraction: every point moved 2 % toward the centre.
-  std::vector<Point> contracted;
-  std::vector<Vector> unoriented;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-  {
-    contracted.push_back(CGAL::ORIGIN + 0.98 * (sphere.points[i] - CGAL::ORIGIN));
-    unoriented.push_back(i % 2 ? sphere.true_normals[i] : -sphere.true_normals[i]);
-  }
+  const Contracted_sphere s = contracted_sphere();
   std::vector<int> votes;
   ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
-    sphere.points, contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes));
-  std::size_t voted = 0, right = 0;
-  const std::vector<Vector> oriented = internal::orient_by_votes(unoriented, sphere.points, contracted, votes);
-  for (std::size_t i = 0; i < votes.size(); ++i)
-  {
-    EXPECT_GE(votes[i], 0) << "a contracted point inside the sphere was seen";
-    if (votes[i] != 0)
-    {
-      ++voted;
-      right += oriented[i] * sphere.true_normals[i] > 0.;
-    }
-  }
-  EXPECT_GT(voted, sphere.points.size() / 2);
-  EXPECT_EQ(right, voted);
+    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes));
+  for (int vote : votes)
+    EXPECT_GE(vote, 0) << "a contracted point inside the sphere was seen";
+  const Voted_points count = s.count_voted(votes);
+  EXPECT_GT(count.voted, s.sphere.points.size() / 2);
+  EXPECT_EQ(count.right, count.voted);
 }
 
 TEST(VisibilityVoting, CancelStopsBetweenRounds)
@@ -233,35 +257,21 @@ TEST(UndecidedPieces, TheViewcubeSplitsIntoFacesAndCornersAGivenRangeByParity)
 
 TEST(UndecidedPieces, GroupVotesAddUpToTheVotesAndEachGroupAloneOrientsASphere)
 {
-  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
-  std::vector<Point> contracted;
-  std::vector<Vector> unoriented;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-  {
-    contracted.push_back(CGAL::ORIGIN + 0.98 * (sphere.points[i] - CGAL::ORIGIN));
-    unoriented.push_back(i % 2 ? sphere.true_normals[i] : -sphere.true_normals[i]);
-  }
+  const Contracted_sphere s = contracted_sphere();
   std::vector<int> votes;
   std::vector<std::vector<int> > group_votes;
   ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
-    sphere.points, contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes,
+    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes,
     internal::viewpoint_groups(14, true), &group_votes));
   ASSERT_EQ(group_votes.size(), 2u);
   for (std::size_t i = 0; i < votes.size(); ++i)
     EXPECT_EQ(group_votes[0][i] + group_votes[1][i], votes[i]) << i;
   for (const std::vector<int>& group : group_votes)
   {
-    const std::vector<Vector> oriented = internal::orient_by_votes(unoriented, sphere.points, contracted, group);
-    std::size_t voted = 0, right = 0;
-    for (std::size_t i = 0; i < group.size(); ++i)
-      if (group[i] != 0)
-      {
-        ++voted;
-        right += oriented[i] * sphere.true_normals[i] > 0.;
-      }
     // Fewer viewpoints see more points at grazing angles, where HPR may see a contracted point.
-    EXPECT_GT(voted, sphere.points.size() / 3);
-    EXPECT_GE(double(right), 0.99 * double(voted));
+    const Voted_points count = s.count_voted(group);
+    EXPECT_GT(count.voted, s.sphere.points.size() / 3);
+    EXPECT_GE(double(count.right), 0.99 * double(count.voted));
   }
 }
 

@@ -327,3 +327,27 @@ TEST(Hostile, ViewpointsInsideTheShapeOrOnAPointStillOrientEveryPoint)
     EXPECT_GE(ground_truth::consistent_share(oriented, s.true_normals), 0.99) << viewpoint;
   }
 }
+
+TEST(Hostile, TheAgreementCheckWithOneOrTwoViewpointsStillOrientsEveryPoint)
+{
+  // One viewpoint: no second group, the check does nothing. Two: each group is
+  // a single view and the groups may disagree; every point is still oriented
+  // with a unit normal of one of its two signs.
+  const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 25);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
+  const std::vector<Point_3> one = {Point_3(1, 1, 1)};
+  std::size_t unoriented = 1;
+  EXPECT_EQ(orienters::contraction_visibility(s.points, normals, &unoriented,
+                                              CGAL::parameters::viewpoints(one).viewpoint_agreement_threshold(1.)),
+            orienters::contraction_visibility(s.points, normals, nullptr, CGAL::parameters::viewpoints(one)));
+  EXPECT_EQ(unoriented, 0u);
+  const std::vector<Point_3> two = {Point_3(1, 1, 1), Point_3(-1, -1, -1)};
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(
+    s.points, normals, &unoriented, CGAL::parameters::viewpoints(two).viewpoint_agreement_threshold(1.));
+  EXPECT_EQ(unoriented, 0u);
+  for (std::size_t i = 0; i < oriented.size(); ++i)
+  {
+    EXPECT_TRUE(is_unit(oriented[i]));
+    EXPECT_NEAR(std::abs(oriented[i] * normals[i]), 1., 1e-9);
+  }
+}

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <utility>
 
 #ifndef CGAL_DATA_DIR
 #error "CGAL_DATA_DIR must name the unpacked data of libcgal-demo"
@@ -74,11 +75,13 @@ TEST(EndToEnd, ANoisyOpenSheetThatTheViewpointsDoNotDecideIsPropagated)
                                       CGAL::parameters::viewpoint_agreement_threshold(0.)),
     sheet.true_normals);
   EXPECT_LT(unchecked, 0.9);
+  const std::vector<Vector_3> sequential = orienters::contraction_visibility<CGAL::Sequential_tag>(
+    sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8));
+  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Sequential_tag>(
+                          sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8)));
 #ifdef CGAL_LINKED_WITH_TBB
-  EXPECT_EQ(checked, orienters::contraction_visibility<CGAL::Parallel_tag>(
-                       sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8)));
-  EXPECT_EQ(checked, orienters::contraction_visibility<CGAL::Sequential_tag>(
-                       sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8)));
+  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Parallel_tag>(
+                          sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8)));
 #endif
 }
 
@@ -169,29 +172,38 @@ INSTANTIATE_TEST_SUITE_P(Data, CgalMeshes,
 TEST(Callback, ReportsProgressInOrderUpToOne)
 {
   const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 10);
-  std::vector<double> reported;
-  orienters::contraction_visibility(s.points, ground_truth::pca_normals(s.points, 18), nullptr,
-                                    CGAL::parameters::orientation_parameters().callback(
-                                      std::function<bool(double)>([&](double p) {
-                                        reported.push_back(p);
-                                        return true;
-                                      })));
-  ASSERT_GE(reported.size(), 5u);
-  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
-  EXPECT_GE(reported.front(), 0.);
-  EXPECT_EQ(reported.back(), 1.);
+  for (double agreement_threshold : {0., 1.})
+  {
+    std::vector<double> reported;
+    orienters::contraction_visibility(s.points, ground_truth::pca_normals(s.points, 18), nullptr,
+                                      CGAL::parameters::viewpoint_agreement_threshold(agreement_threshold)
+                                        .callback(std::function<bool(double)>([&](double p) {
+                                          reported.push_back(p);
+                                          return true;
+                                        })));
+    ASSERT_GE(reported.size(), 5u);
+    EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end())) << agreement_threshold;
+    EXPECT_GE(reported.front(), 0.);
+    EXPECT_EQ(reported.back(), 1.);
+  }
 }
 
 TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
 {
   const shapes::Sample s = shapes::sphere(2000, Point_3(0, 0, 0), 1., 11);
   const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  // Every point solved, then a subset solved and the signs carried to the rest.
-  for (std::size_t solved : {std::size_t(2000), std::size_t(500)})
+  // Every point solved, then a subset solved and the signs carried to the rest,
+  // then every point solved and every piece checked by the viewpoint groups
+  // (threshold 1: the sphere's piece is propagated unless the groups agree everywhere).
+  const std::pair<std::size_t, double> runs[] = {{2000, 0.}, {500, 0.}, {2000, 1.}};
+  for (const auto& run : runs)
   {
+    const std::size_t solved = run.first;
+    const auto parameters =
+      CGAL::parameters::maximum_number_of_solved_points(solved).viewpoint_agreement_threshold(run.second);
     std::size_t total_calls = 0;
     orienters::contraction_visibility(s.points, normals, nullptr,
-                                      CGAL::parameters::maximum_number_of_solved_points(solved).callback(
+                                      parameters.callback(
                                         std::function<bool(double)>([&](double) { return ++total_calls, true; })));
     // The last call reports 1 after everything is written: cancelling there is too late by design.
     for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
@@ -200,7 +212,7 @@ TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
       const std::vector<orienters::Indexed_point> before = data;
       std::size_t calls = 0;
       const auto result = CGAL::orient_by_contraction_visibility(
-        data, CGAL::parameters::maximum_number_of_solved_points(solved)
+        data, parameters
                 .point_map(orienters::Point_map())
                 .normal_map(orienters::Normal_map())
                 .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));

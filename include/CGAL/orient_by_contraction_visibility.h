@@ -254,11 +254,13 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
   const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
     reliable_edges(neighborhoods.graph, points, input_normals);
-  const std::size_t smoothings = confidence_weight_scales.size() * (check_undecided ? 3 : 1);
-  std::size_t smoothings_done = 0;
-  const auto scale_done = [&](std::size_t) {
-    return progress.report(voting_done + (1. - voting_done) * double(++smoothings_done) / double(smoothings + 1));
+  // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
+  const std::size_t steps = confidence_weight_scales.size() * (check_undecided ? 3 : 1) + (check_undecided ? 1 : 0);
+  std::size_t steps_done = 0;
+  const auto step_done = [&] {
+    return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
   };
+  const auto scale_done = [&](std::size_t) { return step_done(); };
   if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points, contracted,
                     input_normals, votes, confidence_weight_scales, scale_done,
                     [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
@@ -281,6 +283,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
         undecided[component[i]].push_back(i);
     for (const std::vector<std::size_t>& piece : undecided)
       orient_piece_by_spanning_tree(points, input_normals, piece, oriented);
+    if (!step_done())
+      return false;
   }
   report("solved", points, oriented);
   return true;
@@ -433,11 +437,17 @@ inline void check_parameter(bool valid, const char* message)
                              more than 18 points on which the two results agree on less than this
                              share of its points is oriented by `mst_orient_normals()` over 18
                              neighbours instead, keeping that function's sign unless the visibility
-                             result disagrees with it on more than two thirds of the piece. For open
+                             result disagrees with it on more than two thirds of the points the tree
+                             reaches (points it does not reach keep the visibility result). For open
                              sheets, which have no inside: with 0.8, 10 of the 19 cases more than
                              half a point below `mst_orient_normals()` among 150 measured on CGAL's
-                             meshes were lifted to it (doc/tuning.md). It costs two more smoothings
-                             per confidence weight scale: up to twice the time on noisy input}
+                             meshes were lifted to it (doc/tuning.md). Each group goes through both
+                             smoothings for every confidence weight scale (four more sparse solves
+                             per scale): up to twice the time on noisy input. Order a given range so
+                             that its even and its odd positions each surround the shape (the
+                             default viewcube written out in its usual order splits into a lower and
+                             an upper half instead); with a single viewpoint there is no second group
+                             and the parameter has no effect}
        \cgalParamType{`double` in [0, 1]}
        \cgalParamDefault{0: every piece keeps its visibility orientation}
      \cgalParamNEnd

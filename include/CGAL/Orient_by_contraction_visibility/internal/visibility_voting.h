@@ -48,7 +48,8 @@ inline std::vector<Point> viewcube_viewpoints()
 /// its two images are one point, and which of them the hull reports says
 /// nothing about inside and outside.
 /// With `group_votes`, `group_votes[g]` also receives the votes of the
-/// viewpoints v with `group_of_viewpoint[v] == g` alone (undecided_pieces.h).
+/// viewpoints v with `group_of_viewpoint[v] == g` alone (undecided_pieces.h);
+/// it is left empty unless `group_of_viewpoint` has one entry per viewpoint.
 template <typename ConcurrencyTag>
 bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>& contracted,
                       const std::vector<Point>& viewpoints, double radius_exponent,
@@ -58,6 +59,11 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
 {
   const std::size_t n = points.size();
   votes.assign(n, 0);
+  if (group_votes && group_of_viewpoint.size() != viewpoints.size())
+  {
+    group_votes->clear();
+    group_votes = nullptr;
+  }
   if (group_votes)
   {
     std::size_t number_of_groups = 0;

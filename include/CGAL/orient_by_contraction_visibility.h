@@ -243,7 +243,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return progress.report(contraction_done +
                            (voting_done - contraction_done) * double(done) / double(viewpoints.size()));
   };
-  const bool check_undecided = visibility.agreement_threshold > 0.;
+  // With a single viewpoint there is no second group to compare with.
+  const bool check_undecided = visibility.agreement_threshold > 0. && viewpoints.size() >= 2;
   std::vector<std::vector<int> > group_votes;
   if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, views_done, votes,
                                         visibility.viewpoint_group, check_undecided ? &group_votes : nullptr))

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a fresh machine and runs the whole test suite:
 #   1. everything built in Release, every ctest case;
-#   2. the orienter's tests (stages, bad and hostile input, properties, the
+#   2. the orienter's tests (stages, solvers, bad and hostile input, properties, the
 #      small end-to-end cases, the fuzz corpus) built with AddressSanitizer and
 #      UndefinedBehaviorSanitizer, every report fatal;
 #   3. the libFuzzer target on the seed corpus and regressions, for a bounded
@@ -24,7 +24,7 @@ echo "== 2/3: the orienter's tests under AddressSanitizer and UndefinedBehaviorS
 sanitized="$build-sanitize"
 cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DORIENT_SANITIZE=ON
 cmake --build "$sanitized" --parallel "$jobs" \
-  --target test_stages test_bad_input test_properties test_end_to_end fuzz_replay
+  --target test_stages test_solvers test_bad_input test_properties test_end_to_end fuzz_replay
 # The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same code.
 ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$sanitized" --output-on-failure --timeout 1500 -L orienter -E '^Data/'

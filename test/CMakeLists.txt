@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Tests of the orienter: each stage on its own, end to end, bad input,
-# properties on random inputs.
-foreach(name test_stages test_end_to_end test_bad_input test_properties)
+# Tests of the orienter: each stage on its own, the sparse solvers and the
+# views' samples, end to end, bad input, properties on random inputs.
+foreach(name test_stages test_solvers test_end_to_end test_bad_input test_properties)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE CGAL_DATA_DIR="${CGAL_DATA_DIR}")

@@ -207,6 +207,9 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoint_agreement_threshold(not_a_number)),
                std::invalid_argument);
+  for (const double share : {0., -0.5, 1.5, not_a_number})
+    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().view_sample_share(share)), std::invalid_argument)
+      << share;
   EXPECT_EQ(data, before);
 }
 

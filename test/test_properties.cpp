@@ -8,7 +8,8 @@
 // - the 48 symmetries of the cube (axis permutations and reflections) with a
 //   translation: they map the bounding box onto itself and the default
 //   viewpoints (the viewcube) onto themselves;
-// - permutation of the input, and duplication of the whole set;
+// - permutation of the input, and duplication of the whole set (also when
+//   each view sees a sample of the points);
 // - reruns, and Sequential_tag against Parallel_tag (bit-identical output).
 // What is not: an arbitrary rotation changes the axis-aligned bounding box,
 // hence the normalized frame and where the viewpoints are relative to the
@@ -43,22 +44,23 @@ unsigned run_seed()
 }
 
 /// A torus, a sphere beside it and an open hemisphere: closed and open
-/// pieces, placed and sized at random, with PCA normals.
+/// pieces, placed and sized at random, with PCA normals; 5500 points times
+/// `size_factor`.
 struct Random_input
 {
   shapes::Sample sample;
   std::vector<Vector_3> unoriented;
 };
 
-Random_input random_input(std::mt19937& random)
+Random_input random_input(std::mt19937& random, std::size_t size_factor = 1)
 {
   std::uniform_real_distribution<double> unit(-1., 1.);
   const Point_3 center(unit(random), unit(random), unit(random));
   Random_input input;
   input.sample = shapes::join(
-    shapes::join(shapes::torus(3000, center, 1., 0.25 + 0.1 * unit(random), unsigned(random())),
-                 shapes::sphere(1500, center + Vector_3(0, 0, 2), 0.6, unsigned(random()))),
-    shapes::sphere(1000, center + Vector_3(2.5, 0, 0), 0.5, unsigned(random()), true));
+    shapes::join(shapes::torus(3000 * size_factor, center, 1., 0.25 + 0.1 * unit(random), unsigned(random())),
+                 shapes::sphere(1500 * size_factor, center + Vector_3(0, 0, 2), 0.6, unsigned(random()))),
+    shapes::sphere(1000 * size_factor, center + Vector_3(2.5, 0, 0), 0.5, unsigned(random()), true));
   input.unoriented = ground_truth::pca_normals(input.sample.points, 18);
   return input;
 }
@@ -195,6 +197,13 @@ TEST_F(Properties, PermutingTheInputPermutesTheOutputWhenASubsetIsSolved)
   // The solved subset is chosen by coordinates, not by position in the range.
   expect_permutation_invariance(random_input(random), random,
                                 CGAL::parameters::maximum_number_of_solved_points(1500));
+}
+
+TEST_F(Properties, PermutingTheInputPermutesTheOutputWhenViewsSeeSamples)
+{
+  // Each view's sample is chosen by coordinates too (16,500 points: above the
+  // 10,000 that every view sees whole).
+  expect_permutation_invariance(random_input(random, 3), random, CGAL::parameters::view_sample_share(0.3));
 }
 
 TEST_F(Properties, DuplicatingTheSetGivesEveryCopyItsTwinsNormal)

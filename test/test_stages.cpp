@@ -230,7 +230,7 @@ TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
   const Contracted_sphere s = contracted_sphere();
   std::vector<int> votes;
   ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
-    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes));
+    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., 1., [](std::size_t) { return true; }, votes));
   for (int vote : votes)
     EXPECT_GE(vote, 0) << "a contracted point inside the sphere was seen";
   const Voted_points count = s.count_voted(votes);
@@ -244,7 +244,7 @@ TEST(VisibilityVoting, CancelStopsBetweenRounds)
   std::vector<int> votes;
   std::size_t calls = 0;
   EXPECT_FALSE(internal::visibility_votes<CGAL::Sequential_tag>(
-    sphere.points, sphere.points, internal::viewcube_viewpoints(), 1., [&](std::size_t) { return ++calls < 3; }, votes));
+    sphere.points, sphere.points, internal::viewcube_viewpoints(), 1., 1., [&](std::size_t) { return ++calls < 3; }, votes));
   EXPECT_EQ(calls, 3u);
 }
 
@@ -261,7 +261,7 @@ TEST(UndecidedPieces, GroupVotesAddUpToTheVotesAndEachGroupAloneOrientsASphere)
   std::vector<int> votes;
   std::vector<std::vector<int> > group_votes;
   ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
-    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., [](std::size_t) { return true; }, votes,
+    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., 1., [](std::size_t) { return true; }, votes,
     internal::viewpoint_groups(14, true), &group_votes));
   ASSERT_EQ(group_votes.size(), 2u);
   for (std::size_t i = 0; i < votes.size(); ++i)

@@ -28,8 +28,6 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
-#include <Eigen/SparseCholesky>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -75,6 +73,12 @@ struct Defaults
   /// Not the default: it doubles the time on noisy input (bunny00 at 1 % noise
   /// 4.53 -> 8.96 s) and loses up to 44 points on cases it sends to the tree.
   static constexpr double viewpoint_agreement_threshold = 0.;
+  /// Share of the points (at least 10,000) that the hidden point removal of
+  /// each viewpoint sees, each view its own sample (visibility_voting.h); the
+  /// votes are scaled by its inverse. 1: every view sees every point, as in
+  /// the paper. Lower shares cost up to 18 points under noise (doc/tuning.md,
+  /// "Samples of the views").
+  static constexpr double view_sample_share = 1.;
 };
 
 namespace internal {
@@ -141,17 +145,20 @@ constexpr double neighborhoods_done = 0.08;
 constexpr double contraction_done = 0.15;
 constexpr double voting_done = 0.90;
 
-/// Steps 6-7 from the votes: for each scale of the confidence weights, the
+/// Steps 6-7 from the votes, each standing for `vote_scale` views (the
+/// inverse of the share of the points each view saw): for each scale of the confidence weights, the
 /// visibility-confidence-weighted smoothing (eq. 4), the majority-determined
 /// smoothing (eq. 5) and N_out = Flip(N_in, N_sm). Each piece keeps its most
-/// consistent result. `scale_done(s)` is called after scale s and stops the
-/// smoothing (returning false) when it returns false.
-template <typename SolverTraits>
-bool smooth_votes(Screened_laplacian_solver<SolverTraits>& solver, const Neighbor_graph& graph,
+/// consistent result; once every piece has a result without disagreement
+/// the later scales, which could not replace it, are not solved.
+/// `scale_done(s)` is called after scale s and stops the smoothing
+/// (returning false) when it returns false.
+template <typename Solver>
+bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
                   const std::vector<std::size_t>& component, std::size_t number_of_components,
                   const std::vector<std::pair<std::size_t, std::size_t> >& must_agree,
                   const std::vector<Point>& points, const std::vector<Point>& contracted,
-                  const std::vector<Vector>& input_normals, const std::vector<int>& votes,
+                  const std::vector<Vector>& input_normals, const std::vector<int>& votes, double vote_scale,
                   const std::vector<double>& confidence_weight_scales,
                   const std::function<bool(std::size_t)>& scale_done,
                   const std::function<void(const std::vector<Vector>&)>& first_smoothing,
@@ -162,17 +169,29 @@ bool smooth_votes(Screened_laplacian_solver<SolverTraits>& solver, const Neighbo
   int largest_vote = 0;
   for (int c : votes)
     largest_vote = (std::max)(largest_vote, std::abs(c));
-  const double majority_confidence = largest_vote > 0 ? double(largest_vote) * double(largest_vote) : 1.;
+  // W(c) = alpha c^2 of the vote c * vote_scale the views would have given all together.
+  const double vote_weight = vote_scale * vote_scale;
+  const double majority_confidence =
+    largest_vote > 0 ? vote_weight * double(largest_vote) * double(largest_vote) : 1.;
   std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
+  std::vector<Vector> previous_smoothed;
   oriented = input_normals;
   for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
   {
+    if (std::all_of(fewest_disagreements.begin(), fewest_disagreements.end(), [](std::size_t c) { return c == 0; }))
+    {
+      if (!scale_done(s))
+        return false;
+      continue;
+    }
     std::vector<double> weights(visibility);
     for (double& w : weights)
-      w *= confidence_weight_scales[s];
+      w *= confidence_weight_scales[s] * vote_weight;
+    // The previous scale's smoothing is closer to this one than the votes are.
     std::vector<Vector> smoothed;
-    if (!smooth_normals(solver, voted, weights, smoothed))
+    if (!smooth_normals(solver, voted, weights, smoothed, previous_smoothed.empty() ? nullptr : &previous_smoothed))
       smoothed = voted;
+    previous_smoothed = smoothed;
     const std::vector<Vector> consistent = flip(input_normals, smoothed);
     if (s == 0 && first_smoothing)
       first_smoothing(consistent);
@@ -201,6 +220,7 @@ struct Visibility_setup
   std::vector<Point> viewpoints;
   std::vector<std::size_t> viewpoint_group;
   double agreement_threshold = 0.;
+  double sample_share = 1.; // requested share of the points each view sees
 };
 
 /// The method on orientable points in the normalized frame: N_out, and the votes.
@@ -223,7 +243,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   std::size_t number_of_components = 0;
   const std::vector<std::size_t> component = label_components(
     neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
-  Screened_laplacian_solver<SolverTraits> solver(combinatorial_laplacian(neighborhoods.graph), solver_traits);
+  auto solver = screened_laplacian_solver(combinatorial_laplacian(neighborhoods.graph), solver_traits);
   if (!progress.report(neighborhoods_done))
     return false;
 
@@ -246,7 +266,9 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // With a single viewpoint there is no second group to compare with.
   const bool check_undecided = visibility.agreement_threshold > 0. && viewpoints.size() >= 2;
   std::vector<std::vector<int> > group_votes;
-  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, views_done, votes,
+  const double sample_share = view_share(points.size(), visibility.sample_share);
+  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, sample_share,
+                                        views_done, votes,
                                         visibility.viewpoint_group, check_undecided ? &group_votes : nullptr))
     return false;
   if (observe)
@@ -263,7 +285,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   };
   const auto scale_done = [&](std::size_t) { return step_done(); };
   if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points, contracted,
-                    input_normals, votes, confidence_weight_scales, scale_done,
+                    input_normals, votes, 1. / sample_share, confidence_weight_scales, scale_done,
                     [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
     return false;
 
@@ -273,7 +295,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     std::array<std::vector<Vector>, 2> group_oriented;
     for (std::size_t g = 0; g < 2; ++g)
       if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points,
-                        contracted, input_normals, group_votes[g], confidence_weight_scales, scale_done,
+                        contracted, input_normals, group_votes[g], 1. / sample_share, confidence_weight_scales,
+                        scale_done,
                         nullptr, group_oriented[g]))
         return false;
     const std::vector<double> agreement =
@@ -414,6 +437,20 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamType{`double`, finite}
        \cgalParamDefault{1}
      \cgalParamNEnd
+     \cgalParamNBegin{view_sample_share}
+       \cgalParamDescription{the share of the points (but at least 10,000) that the hidden point
+                             removal of each viewpoint sees: each view takes its own sample, drawn
+                             by a hash of the coordinates (so independent of the range's order),
+                             and the votes are scaled by the inverse share in the smoothing
+                             weights. The convex hulls, the largest cost after the solves, shrink
+                             in proportion. On clean samples 0.25 costs up to 1.2 points of
+                             outward share; under noise up to 18 points (doc/tuning.md): keep 1
+                             unless the input is clean and time matters. Above 10,000 points the
+                             result then depends on the exact coordinates (a translation may
+                             change a few signs)}
+       \cgalParamType{`double` in (0, 1]}
+       \cgalParamDefault{1: every view sees every point, as in the paper}
+     \cgalParamNEnd
      \cgalParamNBegin{confidence_weight_scales}
        \cgalParamDescription{the scales alpha of the weights W(c) = alpha c^2 of the first smoothing
                              (paper, eq. 4) to try; each connected piece keeps the result with the
@@ -459,10 +496,18 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamDefault{none}
      \cgalParamNEnd
      \cgalParamNBegin{sparse_linear_solver}
-       \cgalParamDescription{the solver of the three symmetric positive definite systems}
+       \cgalParamDescription{the solver of the symmetric positive definite systems of the
+                             contraction and the smoothings. An iterative solver (`S` derived
+                             from `Eigen::IterativeSolverBase`) starts from the target of each
+                             system and stops on its own tolerance and iteration limit, relative
+                             to the correction of the target; a result stopped by the limit is
+                             used as it stands}
        \cgalParamType{`CGAL::Eigen_solver_traits<S>` with `S` an Eigen sparse solver for
                       symmetric positive definite matrices}
-       \cgalParamDefault{`CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>`}
+       \cgalParamDefault{`Eigen::SimplicialLDLT` while its factor keeps at most 80 non-zeros per
+                         row (clean, surface-like neighbourhoods), else
+                         `Eigen::ConjugateGradient` with `Eigen::IncompleteCholesky`, tolerance
+                         10^-4: with noise the factor fills in (doc/tuning.md, "Sparse solver")}
      \cgalParamNEnd
      \cgalParamNBegin{callback}
        \cgalParamDescription{called with the progress in [0,1] on the calling thread; when it
@@ -496,7 +541,8 @@ inline void check_parameter(bool valid, const char* message)
    \throws std::invalid_argument, before anything is read or written, when a
    parameter has an impossible value (k = 0, a non-positive or non-finite
    weight, a non-finite gamma, an empty or non-finite viewpoint range, no
-   point to solve, an agreement threshold outside [0, 1]).
+   point to solve, an agreement threshold outside [0, 1], a view sample share
+   outside (0, 1]).
    Bad data (empty range, non-finite coordinates, zero normals, duplicates,
    degenerate configurations) never throws.
 */
@@ -518,7 +564,7 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
   typedef typename NP_helper::Geom_traits Geom_traits;
   typedef typename Geom_traits::FT FT;
   typedef typename Geom_traits::Vector_3 Vector_3;
-  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Default_solver;
+  typedef oriented::internal::Default_sparse_linear_solver Default_solver;
   typedef typename internal_np::Lookup_named_param_def<internal_np::sparse_linear_solver_t, NamedParameters,
                                                        Default_solver>::reference Solver_traits;
   typedef typename std::decay<Solver_traits>::type Solver_traits_type;
@@ -544,6 +590,8 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     visibility.viewpoints.size(), parameters::is_default_parameter<NamedParameters, internal_np::viewpoints_t>::value);
   visibility.agreement_threshold = choose_parameter(get_parameter(np, internal_np::viewpoint_agreement_threshold),
                                                     oriented::Defaults::viewpoint_agreement_threshold);
+  visibility.sample_share = choose_parameter(get_parameter(np, internal_np::view_sample_share),
+                                             oriented::Defaults::view_sample_share);
   const std::vector<double> confidence_weight_scales = oriented::internal::to_scales(
     choose_parameter(get_parameter(np, internal_np::confidence_weight_scales),
                      oriented::Defaults::confidence_weight_scales()));
@@ -556,6 +604,8 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
                                       "hpr_radius_exponent must be finite");
   oriented::internal::check_parameter(visibility.agreement_threshold >= 0. && visibility.agreement_threshold <= 1.,
                                       "viewpoint_agreement_threshold must be in [0, 1]");
+  oriented::internal::check_parameter(visibility.sample_share > 0. && visibility.sample_share <= 1.,
+                                      "view_sample_share must be in (0, 1]");
   const auto maximum_solved = choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
                                                oriented::Defaults::maximum_number_of_solved_points);
   oriented::internal::check_parameter(maximum_solved >= 1, "maximum_number_of_solved_points must be at least 1");

@@ -35,6 +35,7 @@ enum confidence_weight_scales_t { confidence_weight_scales };
 enum stage_observer_t { stage_observer };
 enum maximum_number_of_solved_points_t { maximum_number_of_solved_points };
 enum viewpoint_agreement_threshold_t { viewpoint_agreement_threshold };
+enum view_sample_share_t { view_sample_share };
 
 } // namespace internal_np
 
@@ -69,6 +70,7 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
                            maximum_number_of_solved_points)
   CGAL_add_named_parameter(viewpoint_agreement_threshold_t, viewpoint_agreement_threshold,
                            viewpoint_agreement_threshold)
+  CGAL_add_named_parameter(view_sample_share_t, view_sample_share, view_sample_share)
 #undef CGAL_add_named_parameter
 };
 
@@ -101,6 +103,7 @@ CGAL_add_orientation_parameter(confidence_weight_scales_t, confidence_weight_sca
 CGAL_add_orientation_parameter(stage_observer_t, stage_observer)
 CGAL_add_orientation_parameter(maximum_number_of_solved_points_t, maximum_number_of_solved_points)
 CGAL_add_orientation_parameter(viewpoint_agreement_threshold_t, viewpoint_agreement_threshold)
+CGAL_add_orientation_parameter(view_sample_share_t, view_sample_share)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

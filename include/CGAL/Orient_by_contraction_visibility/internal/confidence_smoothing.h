@@ -43,15 +43,18 @@ inline std::vector<double> visibility_weights(const std::vector<int>& votes, con
   return weights;
 }
 
-/// N solving (L^T L + W^2) N = W^2 N_target; false if the solve failed.
+/// N solving (L^T L + W^2) N = W^2 N_target; false if the solve failed. An
+/// iterative solver starts from `start` when given (a nearby solution), else
+/// from N_target.
 template <typename Solver>
 bool smooth_normals(Solver& solver, const std::vector<Vector>& target, const std::vector<double>& weights,
-                    std::vector<Vector>& smoothed)
+                    std::vector<Vector>& smoothed, const std::vector<Vector>* start = nullptr)
 {
   std::vector<double> squared(weights.size());
   std::transform(weights.begin(), weights.end(), squared.begin(), [](double w) { return w * w; });
   Eigen::MatrixX3d x;
-  if (!solver.solve(squared, to_rows(target), x))
+  const Eigen::MatrixX3d start_rows = start ? to_rows(*start) : Eigen::MatrixX3d();
+  if (!solver.solve(squared, to_rows(target), x, start ? &start_rows : nullptr))
     return false;
   smoothed = from_rows<Vector>(x);
   return true;

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -74,6 +76,37 @@ inline Normalized_frame normalized_frame(const std::vector<std::array<double, 3>
   // Half-extents were used above: the diagonal is twice their norm.
   frame.scale = normalized_diagonal / (2. * std::sqrt(relative_squared)) / largest_extent;
   return frame;
+}
+
+/// splitmix64's finalizer: every bit of `value` spread over the result.
+inline std::uint64_t mix_bits(std::uint64_t value)
+{
+  value = (value ^ (value >> 30)) * 0xbf58476d1ce4e5b9ull;
+  value = (value ^ (value >> 27)) * 0x94d049bb133111ebull;
+  return value ^ (value >> 31);
+}
+
+/// A hash of the bits of (x, y, z), with -0 and +0 alike: subsets drawn by
+/// it do not depend on the order of the range (solved_subset.h, visibility_voting.h).
+inline std::uint64_t coordinate_hash(const std::array<double, 3>& c)
+{
+  std::uint64_t hash = 0x9e3779b97f4a7c15ull;
+  for (const double value : c)
+  {
+    const double canonical = value + 0.; // -0 + 0 is +0
+    std::uint64_t bits;
+    std::memcpy(&bits, &canonical, sizeof bits);
+    hash = mix_bits(hash ^ bits);
+  }
+  return hash;
+}
+
+/// The share of the 64-bit hash range below which a hash is kept, for a
+/// share in (0, 1] of the points.
+inline std::uint64_t hash_threshold(double share)
+{
+  return share >= 1. ? std::numeric_limits<std::uint64_t>::max()
+                     : std::uint64_t(share * 18446744073709551616.); // share * 2^64
 }
 
 } // namespace internal

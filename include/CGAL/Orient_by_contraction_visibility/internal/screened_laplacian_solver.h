@@ -4,6 +4,13 @@
 //     (L^T L + diag(d)) X = diag(d) B,   d = W^2 / a^2,
 // so the three matrices share the pattern of L^T L + I: it is analysed once
 // and only the numeric factorisation is redone per diagonal.
+//
+// Only the signs of the smoothed normals are read afterwards, and the
+// contracted points only feed the visibility test, so an iterative solver
+// stopped on a loose tolerance serves as well as a factorisation. By default
+// the factorisation is used where its factor stays sparse (clean, surface-like
+// neighbour graphs) and conjugate gradients elsewhere: with noise the graph
+// thickens and the factor fills in (doc/tuning.md, "Sparse solver").
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
@@ -13,7 +20,11 @@
 #include <CGAL/Eigen_solver_traits.h>
 
 #include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 
+#include <algorithm>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -45,6 +56,18 @@ template <typename T>
 struct Is_eigen_solver_traits : std::false_type {};
 template <typename EigenSolver>
 struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::true_type {};
+
+/// Eigen's iterative solvers (ConjugateGradient, ...) start from a guess.
+template <typename EigenSolver>
+struct Is_iterative_solver : std::is_base_of<Eigen::IterativeSolverBase<EigenSolver>, EigenSolver> {};
+
+/// Eigen's SimplicialLDLT that also tells, once the pattern is analysed and
+/// before any numeric work, how many non-zeros its factor will have.
+class Sized_simplicial_ldlt : public Eigen::SimplicialLDLT<Sparse_matrix>
+{
+public:
+  Eigen::Index factor_nonzeros() const { return m_matrix.nonZeros(); }
+};
 
 /// Solves (L^T L + diag(d)) X = diag(d) B for several d and B with the Eigen
 /// sparse solver held by `SolverTraits`, a `CGAL::Eigen_solver_traits<S>`
@@ -81,10 +104,12 @@ public:
     m_traits.solver().analyzePattern(m_normal_matrix);
   }
 
-  /// X = (L^T L + diag(d))^-1 diag(d) B. Returns false if the solver fails
+  /// X = (L^T L + diag(d))^-1 diag(d) B; an iterative solver starts from
+  /// `start` when given, else from B. Returns false if the solver fails
   /// (the matrix is singular when a component of the graph has d = 0 on
   /// every point: callers give every component a constraint).
-  bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
+  bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
+             const Eigen::MatrixX3d* start = nullptr)
   {
     std::copy(m_gram_values.begin(), m_gram_values.end(), m_normal_matrix.valuePtr());
     Eigen::MatrixX3d rhs(b.rows(), 3);
@@ -97,16 +122,96 @@ public:
     solver.factorize(m_normal_matrix);
     if (solver.info() != Eigen::Success)
       return false;
+    return solve_factorized(solver, rhs, start ? *start : b, x, Is_iterative_solver<Eigen_solver>());
+  }
+
+  /// The analysed solver (its factor's size, for a direct one).
+  Eigen_solver& analysed_solver() { return m_traits.solver(); }
+
+private:
+  bool solve_factorized(Eigen_solver& solver, const Eigen::MatrixX3d& rhs, const Eigen::MatrixX3d&,
+                        Eigen::MatrixX3d& x, std::false_type)
+  {
     x = solver.solve(rhs);
     return solver.info() == Eigen::Success && x.allFinite();
   }
+  // An iterative solver starts from S (B by default, which is close to X where
+  // d is large) and solves for the correction Y = X - S: (L^T L + D) Y = D B - (L^T L + D) S.
+  // The relative tolerance then applies to what is left to smooth, whatever
+  // the scale of D (the majority step's weights are up to 14^4). A result
+  // stopped by the iteration limit is kept as it stands: only signs are read.
+  bool solve_factorized(Eigen_solver& solver, const Eigen::MatrixX3d& rhs, const Eigen::MatrixX3d& start,
+                        Eigen::MatrixX3d& x, std::true_type)
+  {
+    const Eigen::MatrixX3d correction = solver.solve(Eigen::MatrixX3d(rhs - m_normal_matrix * start));
+    x = start + correction;
+    return (solver.info() == Eigen::Success || solver.info() == Eigen::NoConvergence) && x.allFinite();
+  }
 
-private:
   SolverTraits m_traits;
   Matrix m_normal_matrix;
   std::vector<double> m_gram_values;
   std::vector<std::size_t> m_diagonal_position;
 };
+
+/// The `sparse_linear_solver` named parameter left unset.
+struct Default_sparse_linear_solver {};
+
+/// The default: Eigen's SimplicialLDLT while its factor has at most
+/// `maximum_factor_fill` non-zeros per row, else conjugate gradients with an
+/// incomplete Cholesky preconditioner to a relative tolerance of `tolerance`
+/// on the correction (see Screened_laplacian_solver).
+class Default_screened_laplacian_solver
+{
+  typedef CGAL::Eigen_solver_traits<Sized_simplicial_ldlt> Direct;
+  typedef CGAL::Eigen_solver_traits<
+    Eigen::ConjugateGradient<Sparse_matrix, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double> > >
+    Iterative;
+
+public:
+  static constexpr double maximum_factor_fill = 80.;
+  static constexpr double tolerance = 1e-4;
+
+  explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian)
+    : m_direct(new Screened_laplacian_solver<Direct>(laplacian, Direct()))
+  {
+    const double fill = double(m_direct->analysed_solver().factor_nonzeros()) /
+                        double((std::max)(Eigen::Index(1), laplacian.rows()));
+    if (fill > maximum_factor_fill)
+    {
+      m_direct.reset();
+      Iterative traits;
+      traits.solver().setTolerance(tolerance);
+      m_iterative.reset(new Screened_laplacian_solver<Iterative>(laplacian, traits));
+    }
+  }
+
+  /// Whether the systems are solved by conjugate gradients.
+  bool is_iterative() const { return m_iterative != nullptr; }
+
+  bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
+             const Eigen::MatrixX3d* start = nullptr)
+  {
+    return m_direct ? m_direct->solve(d, b, x, start) : m_iterative->solve(d, b, x, start);
+  }
+
+private:
+  std::unique_ptr<Screened_laplacian_solver<Direct> > m_direct;
+  std::unique_ptr<Screened_laplacian_solver<Iterative> > m_iterative;
+};
+
+/// The solver of the screened systems for a `sparse_linear_solver` value.
+template <typename SolverTraits>
+Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_matrix& laplacian,
+                                                                  const SolverTraits& traits)
+{
+  return Screened_laplacian_solver<SolverTraits>(laplacian, traits);
+}
+inline Default_screened_laplacian_solver screened_laplacian_solver(const Sparse_matrix& laplacian,
+                                                                   Default_sparse_linear_solver)
+{
+  return Default_screened_laplacian_solver(laplacian);
+}
 
 } // namespace internal
 } // namespace Orient_by_contraction_visibility

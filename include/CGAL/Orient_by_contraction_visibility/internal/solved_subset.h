@@ -21,7 +21,6 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <functional>
 #include <numeric>
 #include <utility>
@@ -30,24 +29,6 @@
 namespace CGAL {
 namespace Orient_by_contraction_visibility {
 namespace internal {
-
-/// A hash of the bits of (x, y, z), with -0 and +0 alike.
-inline std::uint64_t coordinate_hash(const std::array<double, 3>& c)
-{
-  std::uint64_t hash = 0x9e3779b97f4a7c15ull;
-  for (const double value : c)
-  {
-    const double canonical = value + 0.; // -0 + 0 is +0
-    std::uint64_t bits;
-    std::memcpy(&bits, &canonical, sizeof bits);
-    // splitmix64's finalizer on the running value.
-    hash ^= bits;
-    hash = (hash ^ (hash >> 30)) * 0xbf58476d1ce4e5b9ull;
-    hash = (hash ^ (hash >> 27)) * 0x94d049bb133111ebull;
-    hash ^= hash >> 31;
-  }
-  return hash;
-}
 
 /// Indices, increasing, of the points to solve: all of them when there are
 /// at most `limit`, else the points whose hash falls in the first limit / n
@@ -64,7 +45,7 @@ inline std::vector<std::size_t> solved_subset(const std::vector<std::array<doubl
     return solved;
   }
   const double share = double(limit) / double(n); // < 1
-  const std::uint64_t threshold = std::uint64_t(share * 18446744073709551616.); // share * 2^64
+  const std::uint64_t threshold = hash_threshold(share);
   solved.reserve(limit + limit / 8);
   for (std::size_t i = 0; i < n; ++i)
     if (coordinate_hash(coordinates[i]) < threshold)

@@ -14,6 +14,7 @@
 #include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <thread>
 #include <vector>
@@ -41,18 +42,70 @@ inline std::vector<Point> viewcube_viewpoints()
   return viewpoints;
 }
 
+/// Sets of at most this many points are seen whole from every viewpoint,
+/// whatever the sample share (doc/tuning.md, "Samples of the views").
+constexpr std::size_t minimum_view_sample = 10000;
+
+/// The share of n points each view sees for a requested share in (0, 1]: at
+/// least `minimum_view_sample` points, or all of them.
+inline double view_share(std::size_t n, double requested)
+{
+  return (std::min)(1., (std::max)(requested, double(minimum_view_sample) / double((std::max)(n, std::size_t(1)))));
+}
+
+/// Marks what `viewpoint` sees of the pairs (p_i, s_i) whose hash mixed with
+/// `view` falls in the first `share` of the hash range (all pairs for share
+/// 1): `visible` as in mark_visible_points() over `both` = P then S, 0 for the
+/// pairs outside the sample.
+inline void mark_visible_sample(const std::vector<Point>& both, const std::vector<std::uint64_t>& pair_hash,
+                                std::size_t view, const Point& viewpoint, double share, double radius_exponent,
+                                std::vector<char>& visible)
+{
+  if (share >= 1.)
+  {
+    mark_visible_points(both, viewpoint, radius_exponent, visible);
+    return;
+  }
+  const std::size_t n = pair_hash.size();
+  const std::uint64_t threshold = hash_threshold(share);
+  const std::uint64_t view_key = mix_bits(std::uint64_t(view) + 1);
+  std::vector<std::size_t> sampled;
+  for (std::size_t i = 0; i < n; ++i)
+    if (mix_bits(pair_hash[i] ^ view_key) < threshold)
+      sampled.push_back(i);
+  std::vector<Point> sample;
+  sample.reserve(2 * sampled.size());
+  for (std::size_t i : sampled)
+    sample.push_back(both[i]);
+  for (std::size_t i : sampled)
+    sample.push_back(both[n + i]);
+  std::vector<char> sample_visible;
+  mark_visible_points(sample, viewpoint, radius_exponent, sample_visible);
+  visible.assign(2 * n, 0);
+  for (std::size_t j = 0; j < sampled.size(); ++j)
+  {
+    visible[sampled[j]] = sample_visible[j];
+    visible[n + sampled[j]] = sample_visible[sampled.size() + j];
+  }
+}
+
 /// The votes c_i. Viewpoints are processed in rounds of as many views as can
 /// run at once; `views_done(count)` is called on the calling thread after each
 /// round and stops the voting (returning false) when it returns false.
 /// A pair with p_i = s_i (a point the contraction did not move) gets no vote:
 /// its two images are one point, and which of them the hull reports says
 /// nothing about inside and outside.
+/// With `sample_share` < 1 each view sees only a sample of the pairs (p_i,
+/// s_i) of about that share, drawn by a hash of p_i's coordinates and the
+/// view's index, so that it does not depend on the order of the points and
+/// each view sees another sample; a point then gets about sample_share of its
+/// votes. The hull of a view costs about its number of points.
 /// With `group_votes`, `group_votes[g]` also receives the votes of the
 /// viewpoints v with `group_of_viewpoint[v] == g` alone (undecided_pieces.h);
 /// it is left empty unless `group_of_viewpoint` has one entry per viewpoint.
 template <typename ConcurrencyTag>
 bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>& contracted,
-                      const std::vector<Point>& viewpoints, double radius_exponent,
+                      const std::vector<Point>& viewpoints, double radius_exponent, double sample_share,
                       const std::function<bool(std::size_t)>& views_done, std::vector<int>& votes,
                       const std::vector<std::size_t>& group_of_viewpoint = std::vector<std::size_t>(),
                       std::vector<std::vector<int> >* group_votes = nullptr)
@@ -73,6 +126,10 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
   }
   std::vector<Point> both(points);
   both.insert(both.end(), contracted.begin(), contracted.end());
+  std::vector<std::uint64_t> pair_hash;
+  if (sample_share < 1.)
+    for (const Point& p : points)
+      pair_hash.push_back(coordinate_hash({{p.x(), p.y(), p.z()}}));
 
   const bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
   const std::size_t round_size =
@@ -84,7 +141,8 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
     CGAL::for_each<ConcurrencyTag>(
       CGAL::make_range(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(count)),
       [&](std::size_t v) {
-        mark_visible_points(both, viewpoints[first + v], radius_exponent, visible[v]);
+        mark_visible_sample(both, pair_hash, first + v, viewpoints[first + v], sample_share, radius_exponent,
+                            visible[v]);
         return true;
       });
     for (std::size_t v = 0; v < count; ++v)

@@ -1,0 +1,264 @@
+// The sparse solvers of the screened systems (screened_laplacian_solver.h),
+// the views' samples of the hidden point removal (visibility_voting.h), and
+// the smoothing's skipped scales, each on its own on analytic shapes.
+
+#include "shapes.h"
+
+#include <CGAL/orient_by_contraction_visibility.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace internal = CGAL::Orient_by_contraction_visibility::internal;
+using internal::Point;
+using internal::Vector;
+
+namespace {
+
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Direct_traits;
+typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                                                           Eigen::IncompleteCholesky<double> > >
+  Iterative_traits;
+
+Iterative_traits iterative(double tolerance, int maximum_iterations = -1)
+{
+  Iterative_traits traits;
+  traits.solver().setTolerance(tolerance);
+  if (maximum_iterations > 0)
+    traits.solver().setMaxIterations(maximum_iterations);
+  return traits;
+}
+
+/// A sphere with its neighbour graph and normals flipped on a cap (z > 0.6).
+struct Capped_sphere
+{
+  shapes::Sample sphere;
+  internal::Neighborhoods neighborhoods;
+  std::vector<Vector> normals;
+};
+
+Capped_sphere capped_sphere(std::size_t n, unsigned seed)
+{
+  Capped_sphere s;
+  s.sphere = shapes::sphere(n, Point(0, 0, 0), 0.8, seed);
+  s.neighborhoods = internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
+  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
+    s.normals.push_back(s.sphere.points[i].z() > 0.6 ? -s.sphere.true_normals[i] : s.sphere.true_normals[i]);
+  return s;
+}
+
+/// The majority step's system on the capped sphere: the cap unweighted, the
+/// rest pinned with the largest weight the viewcube's votes give (14^2).
+template <typename Solver>
+std::vector<Vector> corrected_cap(Solver& solver, const Capped_sphere& s)
+{
+  std::vector<double> weights;
+  for (const Point& p : s.sphere.points)
+    weights.push_back(p.z() > 0.6 ? 0. : 196.);
+  std::vector<Vector> smoothed;
+  EXPECT_TRUE(internal::smooth_normals(solver, s.normals, weights, smoothed));
+  return internal::flip(s.normals, smoothed);
+}
+
+std::size_t outward(const std::vector<Vector>& normals, const shapes::Sample& sample)
+{
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    count += normals[i] * sample.true_normals[i] > 0.;
+  return count;
+}
+
+/// A solver that counts its solves.
+template <typename Solver>
+struct Counting_solver
+{
+  Solver& solver;
+  std::size_t solves = 0;
+  bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
+             const Eigen::MatrixX3d* start)
+  {
+    ++solves;
+    return solver.solve(d, b, x, start);
+  }
+};
+
+} // namespace
+
+TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)
+{
+  // Started from the target, a residual relative to the weighted right-hand
+  // side would be below any tolerance at once and leave the cap flipped: the
+  // solver iterates on the correction instead.
+  const Capped_sphere s = capped_sphere(4000, 8);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
+  internal::Screened_laplacian_solver<Iterative_traits> conjugate_gradients(laplacian, iterative(1e-4));
+  const std::vector<Vector> by_factorisation = corrected_cap(direct, s);
+  const std::vector<Vector> by_iterations = corrected_cap(conjugate_gradients, s);
+  EXPECT_EQ(outward(by_factorisation, s.sphere), s.sphere.points.size());
+  EXPECT_EQ(outward(by_iterations, s.sphere), s.sphere.points.size());
+}
+
+TEST(ScreenedSolver, ConjugateGradientsContractLikeTheFactorisation)
+{
+  const Capped_sphere s = capped_sphere(4000, 9);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
+  internal::Screened_laplacian_solver<Iterative_traits> conjugate_gradients(laplacian, iterative(1e-4));
+  const double w_l = 1. / (5. * s.neighborhoods.mean_extent);
+  std::vector<Point> exact, approximate;
+  ASSERT_TRUE(internal::contract_points(direct, s.sphere.points, w_l, 2., exact));
+  ASSERT_TRUE(internal::contract_points(conjugate_gradients, s.sphere.points, w_l, 2., approximate));
+  double largest_difference = 0., mean_move = 0.;
+  for (std::size_t i = 0; i < exact.size(); ++i)
+  {
+    largest_difference = (std::max)(largest_difference, std::sqrt(CGAL::squared_distance(exact[i], approximate[i])));
+    mean_move += std::sqrt(CGAL::squared_distance(exact[i], s.sphere.points[i])) / double(exact.size());
+  }
+  EXPECT_GT(mean_move, 0.);
+  EXPECT_LT(largest_difference, 0.01 * mean_move);
+}
+
+TEST(ScreenedSolver, AnIterativeResultStoppedByItsLimitIsKept)
+{
+  const Capped_sphere s = capped_sphere(2000, 10);
+  internal::Screened_laplacian_solver<Iterative_traits> one_iteration(
+    internal::combinatorial_laplacian(s.neighborhoods.graph), iterative(1e-12, 1));
+  std::vector<Vector> smoothed;
+  EXPECT_TRUE(internal::smooth_normals(one_iteration, s.normals, std::vector<double>(s.normals.size(), 1e-3), smoothed));
+  ASSERT_EQ(smoothed.size(), s.normals.size());
+  for (const Vector& v : smoothed)
+    EXPECT_TRUE(std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()));
+}
+
+TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
+{
+  const Capped_sphere surface = capped_sphere(20000, 11);
+  EXPECT_FALSE(internal::Default_screened_laplacian_solver(
+                 internal::combinatorial_laplacian(surface.neighborhoods.graph))
+                 .is_iterative());
+  // A sphere whose points are moved 3 % of its diagonal in random directions:
+  // its neighbour graph is a shell of some thickness, and the factor fills in.
+  shapes::Sample thick = shapes::sphere(20000, Point(0, 0, 0), 0.8, 12);
+  std::mt19937 random(13);
+  std::normal_distribution<double> gaussian;
+  for (Point& p : thick.points)
+  {
+    const Vector direction(gaussian(random), gaussian(random), gaussian(random));
+    p = p + (0.03 * 1.6 / std::sqrt(direction.squared_length())) * direction;
+  }
+  const internal::Neighborhoods cloud =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(thick.points, thick.true_normals, 10);
+  internal::Default_screened_laplacian_solver solver(internal::combinatorial_laplacian(cloud.graph));
+  EXPECT_TRUE(solver.is_iterative());
+  // Either way the result is the factorisation's up to signs that barely matter.
+  internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(cloud.graph),
+                                                           Direct_traits());
+  std::vector<Vector> target;
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < thick.points.size(); ++i)
+  {
+    const bool confident = thick.points[i].x() > 0.;
+    target.push_back(confident ? thick.true_normals[i] : -thick.true_normals[i]);
+    weights.push_back(confident ? 4. : 0.);
+  }
+  std::vector<Vector> by_default, by_factorisation;
+  ASSERT_TRUE(internal::smooth_normals(solver, target, weights, by_default));
+  ASSERT_TRUE(internal::smooth_normals(direct, target, weights, by_factorisation));
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < target.size(); ++i)
+    differ += (by_default[i] * target[i] > 0.) != (by_factorisation[i] * target[i] > 0.);
+  EXPECT_LT(double(differ), 0.001 * double(target.size()));
+}
+
+TEST(ViewSamples, AtLeastTenThousandPointsOrAll)
+{
+  EXPECT_EQ(internal::view_share(5000, 0.25), 1.);
+  EXPECT_EQ(internal::view_share(20000, 0.25), 0.5);
+  EXPECT_EQ(internal::view_share(40000, 0.25), 0.25);
+  EXPECT_EQ(internal::view_share(40000, 1.), 1.);
+  EXPECT_EQ(internal::view_share(0, 0.25), 1.);
+}
+
+TEST(ViewSamples, EachViewSeesItsOwnSampleWhateverTheOrder)
+{
+  const shapes::Sample sphere = shapes::sphere(12000, Point(0, 0, 0), 0.8, 14);
+  const std::size_t n = sphere.points.size();
+  std::vector<Point> both(sphere.points);
+  for (const Point& p : sphere.points)
+    both.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
+  std::vector<std::uint64_t> hash;
+  for (const Point& p : sphere.points)
+    hash.push_back(internal::coordinate_hash({{p.x(), p.y(), p.z()}}));
+  const Point viewpoint(0, 0, 3);
+
+  // Share 1 is the whole view.
+  std::vector<char> whole, sampled_whole;
+  ASSERT_TRUE(internal::mark_visible_points(both, viewpoint, 1., whole));
+  internal::mark_visible_sample(both, hash, 0, viewpoint, 1., 1., sampled_whole);
+  EXPECT_EQ(sampled_whole, whole);
+
+  // A share of 0.3: about 30 % of the near hemisphere seen, another sample from another view.
+  std::vector<char> view0, view1;
+  internal::mark_visible_sample(both, hash, 0, viewpoint, 0.3, 1., view0);
+  internal::mark_visible_sample(both, hash, 1, viewpoint, 0.3, 1., view1);
+  ASSERT_EQ(view0.size(), 2 * n);
+  const auto seen = [&](const std::vector<char>& v) { return std::size_t(std::count(v.begin(), v.begin() + n, 1)); };
+  EXPECT_NEAR(double(seen(view0)), 0.3 * double(seen(whole)), 0.05 * double(seen(whole)));
+  EXPECT_NE(view0, view1);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_EQ(view0[n + i], 0) << "a contracted point inside the sphere was seen";
+
+  // The same points in another order: the same points seen.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::shuffle(order.begin(), order.end(), std::mt19937(15));
+  std::vector<Point> shuffled(2 * n);
+  std::vector<std::uint64_t> shuffled_hash(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    shuffled[k] = both[order[k]];
+    shuffled[n + k] = both[n + order[k]];
+    shuffled_hash[k] = hash[order[k]];
+  }
+  std::vector<char> shuffled_view;
+  internal::mark_visible_sample(shuffled, shuffled_hash, 0, viewpoint, 0.3, 1., shuffled_view);
+  for (std::size_t k = 0; k < n; ++k)
+    ASSERT_EQ(shuffled_view[k], view0[order[k]]) << k;
+}
+
+TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
+{
+  // Votes that orient a sphere outward everywhere: the first scale leaves no
+  // disagreement on reliable edges, so the second is not solved.
+  const Capped_sphere s = capped_sphere(3000, 16);
+  const std::vector<Point>& points = s.sphere.points;
+  std::vector<Point> contracted;
+  for (const Point& p : points)
+    contracted.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
+  std::size_t number_of_components = 0;
+  const std::vector<std::size_t> component = internal::label_components(
+    s.neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
+  const auto must_agree = internal::reliable_edges(s.neighborhoods.graph, points, s.normals);
+  internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(s.neighborhoods.graph),
+                                                           Direct_traits());
+  const auto smooth = [&](const std::vector<int>& votes, const std::vector<double>& scales, std::size_t& solves) {
+    Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
+    std::vector<Vector> oriented;
+    std::size_t scales_done = 0;
+    EXPECT_TRUE(internal::smooth_votes(counting, s.neighborhoods.graph, component, number_of_components, must_agree,
+                                       points, contracted, s.normals, votes, 1., scales,
+                                       [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
+    EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
+    solves = counting.solves;
+    return oriented;
+  };
+  std::size_t solves = 0;
+  const std::vector<Vector> consistent = smooth(std::vector<int>(points.size(), 3), {1., 0.01}, solves);
+  EXPECT_EQ(outward(consistent, s.sphere), points.size());
+  EXPECT_EQ(solves, 2u) << "each scale solves twice: the second was solved";
+}

@@ -175,7 +175,9 @@ struct Stage_time {
 // for our orienter one line per stage: the seconds since the call began when the stage observer
 // saw it, and its name) and, for orientations, OUT.signs (one signed char per input point: +1
 // kept, -1 flipped, 0 not oriented); for "poisson", OUT.off. Tasks: "mst", "contraction_visibility"
-// (its defaults), "contraction_visibility_all" (every point solved, no subset), "poisson".
+// (its defaults), "contraction_visibility_all" (every point solved, no subset),
+// "contraction_visibility_before" (the settings before the speed work: every system factorised by
+// SimplicialLDLT, every view seeing every point), "poisson".
 // Returns the exit code.
 int child_main(const std::string& task, const std::string& in_path, const std::string& out_path)
 {
@@ -205,6 +207,10 @@ int child_main(const std::string& task, const std::string& in_path, const std::s
   } else if (task == "contraction_visibility_all") {
     unoriented = CGAL::orient_by_contraction_visibility(
         entries, ours_np.maximum_number_of_solved_points(std::numeric_limits<std::size_t>::max()));
+  } else if (task == "contraction_visibility_before") {
+    CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> direct;
+    unoriented = CGAL::orient_by_contraction_visibility(entries,
+                                                        ours_np.sparse_linear_solver(direct).view_sample_share(1.));
   } else if (task == "poisson") {
     const double spacing = CGAL::compute_average_spacing<gt::Concurrency_tag>(entries, 6, np);
     ok = CGAL::poisson_surface_reconstruction_delaunay(entries.begin(), entries.end(), Entry_point_map(),
@@ -428,6 +434,9 @@ const double open3d_accuracy_timeout = 60, open3d_scale_timeout = 600;
 const Method g_all_solved = {"contraction_visibility_all", "ours, all solved",
                              "orient_by_contraction_visibility, every point solved", 1800, 7200};
 const std::size_t all_solved_up_to = 1000000;
+// Ours as it was before the iterative solver and the views' samples, beside ours on the PCA rows.
+const Method g_before = {"contraction_visibility_before", "ours before",
+                         "orient_by_contraction_visibility, direct solver, whole views", 1800, 7200};
 const std::size_t mst_index = 0, ours_index = 1;
 
 // Orients normals with method in a child process and scores the result.
@@ -533,7 +542,14 @@ struct Accuracy_row {
   std::size_t n = 0;
   double input_outward = 0.;         // outward share of the unoriented normals given to every method
   std::vector<Orientation> results;  // one per g_methods
+  Orientation before;                // g_before; not ok (not run) but on PCA rows
 };
+
+// Our time over MST's in the same row, or "-".
+std::string time_ratio(const Orientation& ours, const Orientation& mst)
+{
+  return ours.ok && mst.ok && mst.seconds > 0. ? fixed(ours.seconds / mst.seconds, 2) : "-";
+}
 
 // One Poisson row: distances of the reconstructions from the true normals and from each method's.
 struct Poisson_row {
@@ -666,6 +682,8 @@ bool run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>
       const std::vector<Vector_3> normals = estimate(estimator, c.sample.points);
       row.input_outward = gt::outward_share(normals, c.sample.true_normals);
       for (const Method& m : g_methods) row.results.push_back(orient(m, c.sample, normals, m.accuracy_timeout));
+      if (estimator == "PCA") row.before = orient(g_before, c.sample, normals, g_before.accuracy_timeout);
+      else row.before.error = "not run";
       std::cerr << "[" << done << "/" << cases.size() * estimators.size() << "] " << c.name() << " " << estimator
                 << " n=" << row.n << ":";
       for (std::size_t m = 0; m < g_methods.size(); ++m) {
@@ -673,6 +691,9 @@ bool run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>
         std::cerr << (m == 0 ? " " : ", ") << g_methods[m].label << " " << percent(o, o.outward) << " % in "
                   << seconds(o) << " s";
       }
+      if (row.before.ok)
+        std::cerr << ", " << g_before.label << " " << percent(row.before, row.before.outward) << " % in "
+                  << seconds(row.before) << " s";
       std::cerr << std::endl;
       for (std::size_t m = 0; m < g_methods.size(); ++m)
         if (!row.results[m].ok) std::cerr << "    " << g_methods[m].label << " failed: " << row.results[m].error << std::endl;
@@ -706,6 +727,7 @@ bool run_accuracy(const std::vector<Case>& cases, const std::vector<std::string>
         o.normals.clear();
         o.normals.shrink_to_fit();
       }
+      row.before.normals.clear();
       rows.push_back(std::move(row));
     }
   }
@@ -774,24 +796,29 @@ std::string accuracy_table(const std::vector<Accuracy_row>& rows, bool full)
   std::ostringstream t;
   if (full) {
     t << "| case | normals | n | input outward % |"
-      << method_columns({"outward %", "consistent %", "s", "MB"}) << "\n" << rule(2, 2 + 4 * g_methods.size());
+      << method_columns({"outward %", "consistent %", "s", "MB"}) << " ours s / MST s | " << g_before.label
+      << " outward % | " << g_before.label << " s |\n" << rule(2, 5 + 4 * g_methods.size());
     for (const auto& r : rows) {
       t << "| " << r.model << " " << r.defect << " | " << r.estimator << " | " << r.n << " | "
         << fixed(100. * r.input_outward, 2) << " |";
       for (const Orientation& o : r.results)
         t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
           << seconds(o) << " | " << megabytes(o) << " |";
-      t << "\n";
+      t << " " << time_ratio(r.results[ours_index], r.results[mst_index]) << " | "
+        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | " << (r.before.ok ? seconds(r.before) : "-")
+        << " |\n";
     }
   } else {
-    t << "| case | n |" << method_columns({"outward %", "consistent %", "s"}) << "\n"
-      << rule(1, 1 + 3 * g_methods.size());
+    t << "| case | n |" << method_columns({"outward %", "consistent %", "s"}) << " ours s / MST s | "
+      << g_before.label << " outward % | " << g_before.label << " s |\n" << rule(1, 4 + 3 * g_methods.size());
     for (const auto& r : rows) {
       t << "| " << r.model << " " << r.defect << " " << r.estimator << " | " << r.n << " |";
       for (const Orientation& o : r.results)
         t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
           << seconds(o) << " |";
-      t << "\n";
+      t << " " << time_ratio(r.results[ours_index], r.results[mst_index]) << " | "
+        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | " << (r.before.ok ? seconds(r.before) : "-")
+        << " |\n";
     }
   }
   return t.str();
@@ -816,12 +843,13 @@ std::string summary_table(const std::vector<Accuracy_row>& rows, const std::vect
                           const std::vector<std::string>& estimators)
 {
   std::ostringstream t;
-  t << "| defect | normals | models |" << method_columns({"mean outward %", "worst %"}) << "\n"
-    << rule(2, 1 + 2 * g_methods.size());
+  t << "| defect | normals | models |" << method_columns({"mean outward %", "worst %"}) << " "
+    << g_before.label << " mean outward % | ours s / MST s: mean | worst |\n" << rule(2, 4 + 2 * g_methods.size());
   for (const std::string& d : defects)
     for (const std::string& e : estimators) {
       std::vector<double> sum(g_methods.size(), 0.), worst(g_methods.size(), 1.);
-      std::size_t count = 0;
+      double before_sum = 0., ratio_sum = 0., worst_ratio = 0.;
+      std::size_t count = 0, before_count = 0, ratio_count = 0;
       for (const auto& r : rows)
         if (r.defect == d && r.estimator == e) {
           ++count;
@@ -830,12 +858,24 @@ std::string summary_table(const std::vector<Accuracy_row>& rows, const std::vect
             sum[m] += share;
             worst[m] = std::min(worst[m], share);
           }
+          if (r.before.error != "not run") {
+            ++before_count;
+            before_sum += r.before.ok ? r.before.outward : 0.;
+          }
+          const Orientation &ours = r.results[ours_index], &mst = r.results[mst_index];
+          if (ours.ok && mst.ok && mst.seconds > 0.) {
+            ++ratio_count;
+            ratio_sum += ours.seconds / mst.seconds;
+            worst_ratio = std::max(worst_ratio, ours.seconds / mst.seconds);
+          }
         }
       if (count == 0) continue;
       t << "| " << d << " | " << e << " | " << count << " |";
       for (std::size_t m = 0; m < g_methods.size(); ++m)
         t << " " << fixed(100. * sum[m] / count, 2) << " | " << fixed(100. * worst[m], 2) << " |";
-      t << "\n";
+      t << " " << (before_count ? fixed(100. * before_sum / before_count, 2) : "-") << " | "
+        << (ratio_count ? fixed(ratio_sum / ratio_count, 2) : "-") << " | "
+        << (ratio_count ? fixed(worst_ratio, 2) : "-") << " |\n";
     }
   return t.str();
 }
@@ -853,6 +893,24 @@ std::string below_mst(const std::vector<Accuracy_row>& rows)
   }
   const std::string list = t.str();
   return list.empty() ? "none\n" : list;
+}
+
+// Cases of at least min_points points where ours took longer than MST, as a Markdown list.
+std::string slower_than_mst(const std::vector<Accuracy_row>& rows, std::size_t min_points)
+{
+  std::ostringstream t;
+  std::size_t cases = 0, slower = 0;
+  for (const auto& r : rows) {
+    const Orientation &mst = r.results[mst_index], &ours = r.results[ours_index];
+    if (r.n < min_points || !mst.ok) continue;
+    ++cases;
+    if (!ours.ok || ours.seconds > mst.seconds) {
+      ++slower;
+      t << "- " << r.model << " " << r.defect << " " << r.estimator << ": " << seconds(ours) << " s, MST "
+        << seconds(mst) << " s (" << time_ratio(ours, mst) << "x)\n";
+    }
+  }
+  return std::to_string(slower) + " of " + std::to_string(cases) + " cases:\n\n" + t.str();
 }
 
 std::string scale_table(const std::vector<Scale_row>& rows)
@@ -944,6 +1002,27 @@ bool plot(const std::string& dir, const std::vector<Accuracy_row>& rows, const s
       d << "\n\n";
     }
   }
+  // time against noise: columns noise %, each method's mean seconds over the models, then ours before
+  const std::string time_dat = g_temp_dir + "/time_noise.dat";
+  {
+    std::ofstream d(time_dat);
+    for (const std::string level : {"clean", "noise 0.5%", "noise 1%", "noise 3%"}) {
+      std::vector<double> sum(g_methods.size() + 1, 0.);
+      std::vector<std::size_t> count(g_methods.size() + 1, 0);
+      for (const auto& r : rows)
+        if (r.defect == level && r.estimator == "PCA")
+          for (std::size_t m = 0; m <= g_methods.size(); ++m) {
+            const Orientation& o = m < g_methods.size() ? r.results[m] : r.before;
+            if (o.ok) {
+              sum[m] += o.seconds;
+              ++count[m];
+            }
+          }
+      d << (level == "clean" ? 0. : std::atof(level.c_str() + 6));
+      for (std::size_t m = 0; m <= g_methods.size(); ++m) d << ' ' << (count[m] ? sum[m] / double(count[m]) : NAN);
+      d << '\n';
+    }
+  }
   // cost against size: columns n, each method's seconds, each method's MB
   const std::string scale_dat = g_temp_dir + "/scale.dat";
   {
@@ -977,6 +1056,17 @@ bool plot(const std::string& dir, const std::vector<Accuracy_row>& rows, const s
         << "plot for [i=0:" << noise_models.size() - 1 << "] '" << noise_dat << "' index i using 1:" << 2 + m
         << " with linespoints title columnheader(1)\n";
     g << "unset multiplot\n"
+      << "set terminal pngcairo size 800,500 font ',10' noenhanced\n"
+      << "set output '" << dir << "/benchmark_time_noise.png'\n"
+      << "set title 'Orientation time against noise: mean over " << noise_models.size()
+      << " models, PCA normals (k = 18)'\n"
+      << "set xlabel 'noise: displacement in % of the bounding-box diagonal'\nset ylabel 'seconds'\n"
+      << "set logscale y\nset yrange [*:*]\nset xrange [-0.1:3.1]\nset grid\nset key top left\n"
+      << "plot '" << time_dat << "'";
+    for (std::size_t m = 0; m <= methods; ++m)
+      g << (m == 0 ? "" : ", ''") << " using 1:" << 2 + m << " with linespoints title '"
+        << (m < methods ? g_methods[m].title : g_before.title) << "'";
+    g << "\nunset logscale y\n"
       << "set terminal pngcairo size 1200,500 font ',10' noenhanced\n"
       << "set output '" << dir << "/benchmark_scale.png'\n"
       << "set multiplot layout 1,2 title 'Cost against size (" << scale_model << ", PCA normals)'\n"
@@ -1140,10 +1230,11 @@ int main(int argc, char** argv)
       "The very normals scored above, rendered by `orient_points --normals input --method none --render`: "
       "orange where the normal points towards the eye, black where it points away, so outward normals show "
       "orange and flipped ones black. The blade, a thin shell, is shown from its front and from its back.\n";
-  std::cerr << "cases where ours is more than 0.5 points below MST:\n" << below_mst(accuracy);
+  std::cerr << "cases where ours is more than 0.5 points below MST:\n" << below_mst(accuracy)
+            << "cases of at least 10000 points where ours took longer than MST: " << slower_than_mst(accuracy, 10000);
   if (opt.quick) {
     std::cout << open3d_note << "\n## Orientation (" << n << " points unless sparse, PCA normals k = " << k_normals
-              << ")\n\n" << accuracy_md
+              << ")\n\n" << summary_table(accuracy, defects, estimators) << "\n" << accuracy_md
               << "\n## Poisson reconstruction: distance to the true mesh, % of its bbox diagonal\n\n" << poisson_md
               << "\n## Scale (" << scale_model << ", clean)\n\n" << scale_md << "\n" << stage_md;
     if (pictures) std::cout << "\n## Pictures (in " << opt.output << ")\n\n" << pictures_legend << pictures_md;
@@ -1175,9 +1266,15 @@ int main(int argc, char** argv)
        << "\n## Summary: mean over models\n\n"
        << "A failed or timed-out run counts as 0 % outward in the mean and the worst case (the tables below "
        << "say which runs failed).\n\n" << summary_table(accuracy, defects, estimators)
+       << "\n\"" << g_before.label << "\": " << g_before.title << " (`sparse_linear_solver` "
+       << "`Eigen::SimplicialLDLT`, `view_sample_share(1)`), the defaults before the speed work, run on the PCA "
+       << "rows. \"ours s / MST s\": our time over mst_orient_normals' in the same row.\n"
        << "\nCases where orient_by_contraction_visibility is more than 0.5 points below mst_orient_normals:\n\n" << below_mst(accuracy)
+       << "\nCases of at least 10,000 points where orient_by_contraction_visibility took longer than "
+       << "mst_orient_normals: " << slower_than_mst(accuracy, 10000)
        << "\n## Orientation accuracy\n\n" << accuracy_md
        << "\n![accuracy against noise](benchmark_accuracy_noise.png)\n\n"
+       << "![time against noise](benchmark_time_noise.png)\n\n"
        << "## What flipped normals cost: Poisson reconstruction\n\n"
        << "`poisson_surface_reconstruction_delaunay` (default parameters, spacing = average spacing over 6 "
        << "neighbours) from the true normals and from each orienter's normals (PCA). Distances in % of the true "
@@ -1190,8 +1287,8 @@ int main(int argc, char** argv)
        << "### Time per stage of orient_by_contraction_visibility\n\n"
        << "Seconds between the calls of its `stage_observer` in the same runs: prepare (reading the range, "
        << "merging duplicates, the normalized frame, choosing the solved subset), neighbours + contraction "
-       << "(kNN, eq. 3, the Laplacian's symbolic analysis, one factorisation and solve), visibility votes "
-       << "(hidden point removal from 14 viewpoints), smoothings (eq. 4 and 5 for each confidence scale), "
+       << "(kNN, eq. 3, the Laplacian's symbolic analysis, the contraction's solve), visibility votes "
+       << "(hidden point removal from 14 viewpoints, each on its sample of the points), smoothings (eq. 4 and 5 for each confidence scale), "
        << "carrying signs (every point not solved, one kNN query each), writing (normals back into the range). "
        << "\"" << g_all_solved.label << "\": the same input with `maximum_number_of_solved_points` unlimited "
        << "(the paper's formulation), up to " << all_solved_up_to << " points; agreement: share of points "
@@ -1205,11 +1302,13 @@ int main(int argc, char** argv)
       std::cerr << "orientation_benchmark: error: gnuplot failed or is missing (apt-get install gnuplot-nox)" << std::endl;
       status = 1;
     } else {
-      std::cerr << "wrote " << opt.output << "/benchmark_accuracy_noise.png and benchmark_scale.png" << std::endl;
+      std::cerr << "wrote " << opt.output << "/benchmark_accuracy_noise.png, benchmark_time_noise.png and benchmark_scale.png"
+                << std::endl;
     }
   }
   std::remove((g_temp_dir + "/noise.dat").c_str());
   std::remove((g_temp_dir + "/scale.dat").c_str());
+  std::remove((g_temp_dir + "/time_noise.dat").c_str());
   std::remove((g_temp_dir + "/plots.gp").c_str());
   rmdir(g_temp_dir.c_str());
   return status;

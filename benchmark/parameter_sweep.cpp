@@ -3,9 +3,11 @@
 // face normals as truth and PCA (k = 18) normals. Used to choose defaults
 // (doc/tuning.md).
 //
-// Usage: parameter_sweep MESH[,MESH...] NOISE POINTS [GAMMA] [SCALES]
+// Usage: parameter_sweep MESH[,MESH...] NOISE POINTS [GAMMA] [SCALES] [SOLVER]
 //   NOISE  fixed displacement as a fraction of the bounding-box diagonal
 //   SCALES comma-separated confidence weight scales, e.g. 1,0.01
+//   SOLVER "default" (the package's choice) or "direct" (Eigen::SimplicialLDLT
+//          for every system, the default before conjugate gradients)
 // Prints one line per mesh: outward shares (n . n_true > 0) and times.
 
 #include "ground_truth.h"
@@ -39,7 +41,7 @@ int main(int argc, char** argv)
 {
   if (argc < 4)
   {
-    std::fprintf(stderr, "usage: parameter_sweep MESH[,MESH...] NOISE POINTS [GAMMA] [SCALES]\n");
+    std::fprintf(stderr, "usage: parameter_sweep MESH[,MESH...] NOISE POINTS [GAMMA] [SCALES] [default|direct]\n");
     return 2;
   }
   const double noise = std::atof(argv[2]);
@@ -51,6 +53,12 @@ int main(int argc, char** argv)
     scales.clear();
     for (const std::string& s : split(argv[5]))
       scales.push_back(std::atof(s.c_str()));
+  }
+  const std::string solver = argc > 6 ? argv[6] : "default";
+  if (solver != "default" && solver != "direct")
+  {
+    std::fprintf(stderr, "parameter_sweep: SOLVER must be default or direct, not %s\n", solver.c_str());
+    return 2;
   }
   for (const std::string& name : split(argv[1]))
   {
@@ -66,9 +74,11 @@ int main(int argc, char** argv)
     const std::vector<ground_truth::Vector_3> unoriented = ground_truth::pca_normals(s.points, 18);
     CGAL::Real_timer ours_timer, mst_timer;
     ours_timer.start();
-    const auto ours = orienters::contraction_visibility(
-      s.points, unoriented, nullptr,
-      CGAL::parameters::hpr_radius_exponent(gamma).confidence_weight_scales(scales));
+    const auto np = CGAL::parameters::hpr_radius_exponent(gamma).confidence_weight_scales(scales);
+    const CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > direct;
+    const auto ours = solver == "direct"
+                        ? orienters::contraction_visibility(s.points, unoriented, nullptr, np.sparse_linear_solver(direct))
+                        : orienters::contraction_visibility(s.points, unoriented, nullptr, np);
     ours_timer.stop();
     mst_timer.start();
     const auto mst = orienters::mst(s.points, unoriented, 18);

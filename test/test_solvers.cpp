@@ -145,12 +145,8 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
   // its neighbour graph is a shell of some thickness, and the factor fills in.
   shapes::Sample thick = shapes::sphere(20000, Point(0, 0, 0), 0.8, 12);
   std::mt19937 random(13);
-  std::normal_distribution<double> gaussian;
   for (Point& p : thick.points)
-  {
-    const Vector direction(gaussian(random), gaussian(random), gaussian(random));
-    p = p + (0.03 * 1.6 / std::sqrt(direction.squared_length())) * direction;
-  }
+    p = p + 0.03 * 1.6 * shapes::random_direction(random);
   const internal::Neighborhoods cloud =
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(thick.points, thick.true_normals, 10);
   internal::Default_screened_laplacian_solver solver(internal::combinatorial_laplacian(cloud.graph));
@@ -158,21 +154,14 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
   // Either way the result is the factorisation's up to signs that barely matter.
   internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(cloud.graph),
                                                            Direct_traits());
-  std::vector<Vector> target;
-  std::vector<double> weights;
-  for (std::size_t i = 0; i < thick.points.size(); ++i)
-  {
-    const bool confident = thick.points[i].x() > 0.;
-    target.push_back(confident ? thick.true_normals[i] : -thick.true_normals[i]);
-    weights.push_back(confident ? 4. : 0.);
-  }
+  const shapes::Half_confident half = shapes::half_confident(thick);
   std::vector<Vector> by_default, by_factorisation;
-  ASSERT_TRUE(internal::smooth_normals(solver, target, weights, by_default));
-  ASSERT_TRUE(internal::smooth_normals(direct, target, weights, by_factorisation));
+  ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, by_default));
+  ASSERT_TRUE(internal::smooth_normals(direct, half.target, half.weights, by_factorisation));
   std::size_t differ = 0;
-  for (std::size_t i = 0; i < target.size(); ++i)
-    differ += (by_default[i] * target[i] > 0.) != (by_factorisation[i] * target[i] > 0.);
-  EXPECT_LT(double(differ), 0.001 * double(target.size()));
+  for (std::size_t i = 0; i < half.target.size(); ++i)
+    differ += (by_default[i] * half.target[i] > 0.) != (by_factorisation[i] * half.target[i] > 0.);
+  EXPECT_LT(double(differ), 0.001 * double(half.target.size()));
 }
 
 TEST(ViewSamples, AtLeastTenThousandPointsOrAll)

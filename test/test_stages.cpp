@@ -339,17 +339,9 @@ TEST(Smoothing, FillsZeroConfidencePointsFromTheirNeighbours)
   const internal::Neighborhoods nb =
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
   internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
-  // Confidence only where x > 0, and there the true normal; elsewhere a wrong target with zero weight.
-  std::vector<Vector> target;
-  std::vector<double> weights;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-  {
-    const bool confident = sphere.points[i].x() > 0.;
-    target.push_back(confident ? sphere.true_normals[i] : -sphere.true_normals[i]);
-    weights.push_back(confident ? 4. : 0.);
-  }
+  const shapes::Half_confident half = shapes::half_confident(sphere);
   std::vector<Vector> smoothed;
-  ASSERT_TRUE(internal::smooth_normals(solver, target, weights, smoothed));
+  ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
   std::size_t right = 0, filled = 0;
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     if (sphere.points[i].x() > -0.3 && sphere.points[i].x() <= 0.)

@@ -76,8 +76,8 @@ struct Defaults
   /// Share of the points (at least 10,000) that the hidden point removal of
   /// each viewpoint sees, each view its own sample (visibility_voting.h); the
   /// votes are scaled by its inverse. 1: every view sees every point, as in
-  /// the paper. Lower shares cost up to 18 points under noise (doc/tuning.md,
-  /// "Samples of the views").
+  /// the paper; lower shares lose up to 19 points (doc/tuning.md, "Samples of
+  /// the views").
   static constexpr double view_sample_share = 1.;
 };
 
@@ -442,12 +442,13 @@ inline void check_parameter(bool valid, const char* message)
                              removal of each viewpoint sees: each view takes its own sample, drawn
                              by a hash of the coordinates (so independent of the range's order),
                              and the votes are scaled by the inverse share in the smoothing
-                             weights. The convex hulls, the largest cost after the solves, shrink
-                             in proportion. On clean samples 0.25 costs up to 1.2 points of
-                             outward share; under noise up to 18 points (doc/tuning.md): keep 1
-                             unless the input is clean and time matters. Above 10,000 points the
-                             result then depends on the exact coordinates (a translation may
-                             change a few signs)}
+                             weights. The convex hulls shrink in proportion, but over 16 CGAL
+                             meshes (30,000 points, a third of them per view) the whole call got
+                             only 15-25 % faster, and single cases lost up to 4.5 points clean
+                             and 19 points under noise (doc/tuning.md, "Samples of the views"):
+                             keep 1 unless the input is clean and time matters. Above 10,000
+                             points the result then depends on the exact coordinates (a
+                             translation may change a few signs)}
        \cgalParamType{`double` in (0, 1]}
        \cgalParamDefault{1: every view sees every point, as in the paper}
      \cgalParamNEnd

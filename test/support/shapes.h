@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace shapes {
 
@@ -112,6 +113,26 @@ inline Sample wavy_sheet(std::size_t n, double amplitude, double noise, unsigned
     s.true_normals.push_back(up / std::sqrt(up.squared_length()));
   }
   return s;
+}
+
+/// Targets of a smoothing: where x > 0 the true normal with weight 4,
+/// elsewhere the wrong one with weight 0, which the smoothing should fill.
+struct Half_confident
+{
+  std::vector<Vector_3> target;
+  std::vector<double> weights;
+};
+
+inline Half_confident half_confident(const Sample& s)
+{
+  Half_confident h;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    const bool confident = s.points[i].x() > 0.;
+    h.target.push_back(confident ? s.true_normals[i] : -s.true_normals[i]);
+    h.weights.push_back(confident ? 4. : 0.);
+  }
+  return h;
 }
 
 /// Concatenation of two samples.

@@ -1,7 +1,7 @@
 // Step 3 of the method: one Laplacian contraction (paper, Section 3.1, eq. 1-2).
 // X' minimises ||W_L L X'||^2 + sum W_H^2 ||x'_i - x_i||^2, that is
 //     (L^T L + (W_H / W_L)^2 I) X' = (W_H / W_L)^2 X,
-// one factorisation for the three coordinates.
+// one solve for the three coordinates.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_CONTRACTION_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_CONTRACTION_H

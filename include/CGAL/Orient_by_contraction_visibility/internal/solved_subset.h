@@ -2,7 +2,7 @@
 // `maximum_number_of_solved_points` points, and every other point takes the
 // sign its nearest solved points agree on. The method's cost grows faster
 // than linearly (the convex hulls of 2n flipped points from 14 viewpoints,
-// five sparse factorisations); carrying signs costs one k-nearest-neighbour
+// five sparse solves); carrying signs costs one k-nearest-neighbour
 // query per point. On armadillo at 1M points the subset of 100K loses
 // nothing measurable against solving all of them (see the README's scale table).
 //

@@ -6,7 +6,6 @@
 
 #include <boost/property_map/function_property_map.hpp>
 
-#include <cmath>
 #include <iostream>
 #include <iterator>
 #include <vector>
@@ -43,17 +42,6 @@ struct Scan_normal_map
   }
 };
 
-// The viewpoints are given in the frame where the points' bounding box is
-// centred at the origin with a diagonal of 1.6: this maps a position of the
-// user's frame there.
-Point to_normalized_frame(const Point& p, const CGAL::Bbox_3& box)
-{
-  const Point center((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
-  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
-  return CGAL::ORIGIN + (p - center) * (1.6 / diagonal);
-}
-
 int main()
 {
   // A ball of radius 2 m centred at (10, 20, 5), scanned from four stations
@@ -81,16 +69,10 @@ int main()
   /// [Property maps]
 
   /// [Viewpoints]
-  // The scanner stations as viewpoints, instead of the 14 default ones.
-  CGAL::Bbox_3 box;
-  for(const Scan_sample& s : samples)
-    box += get(point_map, s).bbox();
-  std::vector<Point> viewpoints;
-  for(const Point& station : stations)
-    viewpoints.push_back(to_normalized_frame(station, box));
-
+  // The scanner stations, in the points' own coordinates, as viewpoints
+  // instead of the 14 default ones: what a station sees faces it.
   auto unoriented = CGAL::orient_by_contraction_visibility
-    (samples, CGAL::parameters::viewpoints(viewpoints).point_map(point_map).normal_map(normal_map));
+    (samples, CGAL::parameters::viewpoints(stations).point_map(point_map).normal_map(normal_map));
   /// [Viewpoints]
   std::cout << std::distance(unoriented, samples.end()) << " samples could not be oriented" << std::endl;
 

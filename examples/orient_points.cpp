@@ -123,34 +123,6 @@ struct Log
   }
 };
 
-std::vector<Point> viewcube(std::size_t count)
-{
-  std::vector<Point> v;
-  for(int axis = 0; axis < 3; ++axis) // 6 face centres
-    for(int s = -1; s <= 1; s += 2)
-    {
-      double c[3] = {0., 0., 0.};
-      c[axis] = s;
-      v.emplace_back(c[0], c[1], c[2]);
-    }
-  if(count >= 14) // 8 corners
-    for(int x = -1; x <= 1; x += 2)
-      for(int y = -1; y <= 1; y += 2)
-        for(int z = -1; z <= 1; z += 2)
-          v.emplace_back(x, y, z);
-  if(count >= 26) // 12 edge midpoints
-    for(int axis = 0; axis < 3; ++axis)
-      for(int s = -1; s <= 1; s += 2)
-        for(int t = -1; t <= 1; t += 2)
-        {
-          double c[3] = {0., 0., 0.};
-          c[(axis + 1) % 3] = s;
-          c[(axis + 2) % 3] = t;
-          v.emplace_back(c[0], c[1], c[2]);
-        }
-  return v;
-}
-
 std::vector<Point> read_viewpoints(const std::string& path)
 {
   struct stat st;
@@ -179,15 +151,22 @@ std::vector<Point> read_viewpoints(const std::string& path)
   return v;
 }
 
-/// Calls f(np), with np extended by contraction_weight when it was given: its
-/// default, 1/(5E), depends on the input and has no value to pass.
+/// Calls f(np), with np extended by contraction_weight when it was given (its
+/// default, 1/(5E), depends on the input and has no value to pass) and by the
+/// scanner positions when a file gave them (the default is the viewcube).
 template <typename NP, typename F>
-void with_contraction_weight(const NP& np, const op::Options& o, F&& f)
+void with_optional_parameters(const NP& np, const op::Options& o, const std::vector<Point>& scanners, F&& f)
 {
+  const auto with_scanners = [&](const auto& chain) {
+    if(scanners.empty())
+      f(chain);
+    else
+      f(chain.viewpoints(scanners));
+  };
   if(o.contraction_weight)
-    f(np.contraction_weight(*o.contraction_weight));
+    with_scanners(np.contraction_weight(*o.contraction_weight));
   else
-    f(np);
+    with_scanners(np);
 }
 
 template <typename Mesh>
@@ -329,9 +308,9 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
   const std::string mesh_temp = o.reconstruct.empty() ? std::string() : staged.add(o.reconstruct, "MESH");
   const std::string picture_temp = o.render.empty() ? std::string() : staged.add(o.render, "PICTURE");
   check_input_file(o.input);
-  std::vector<Point> viewpoints;
-  if(o.method == op::Method::contraction_visibility)
-    viewpoints = o.viewpoints_file.empty() ? viewcube(o.viewpoint_count) : read_viewpoints(o.viewpoints_file);
+  std::vector<Point> scanners;
+  if(o.method == op::Method::contraction_visibility && !o.viewpoints_file.empty())
+    scanners = read_viewpoints(o.viewpoints_file);
 
   // read
   current_stage = "reading INPUT";
@@ -389,13 +368,13 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
                       .point_map(Point_map())
                       .normal_map(Normal_map())
                       .confidence_map(Vote_map{&votes})
-                      .viewpoints(viewpoints)
+                      .number_of_viewcube_viewpoints(o.viewpoint_count)
                       .attraction_weight(o.attraction_weight)
                       .hpr_radius_exponent(o.hpr_exponent)
                       .confidence_weight_scales(o.confidence_scales)
                       .maximum_number_of_solved_points(o.solved_points)
                       .callback(progress);
-    with_contraction_weight(np, o, [&](const auto& full_np) {
+    with_optional_parameters(np, o, scanners, [&](const auto& full_np) {
       const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work, full_np);
       oriented = std::size_t(first_unoriented - work.begin());
     });
@@ -406,7 +385,8 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
     for(std::size_t i = 0; i < oriented; ++i)
       voted += std::get<3>(work[i]) != 0 ? 1 : 0;
     orient_text = "contraction-visibility, " + std::to_string(o.neighbors) + " neighbours, " +
-                  std::to_string(viewpoints.size()) + " viewpoints";
+                  (scanners.empty() ? std::to_string(o.viewpoint_count) + " viewpoints"
+                                    : std::to_string(scanners.size()) + " scanner positions");
     if(!o.quiet && oriented > 0)
       orient_text += " (" + std::to_string(voted) + " points got a non-zero vote)";
   }

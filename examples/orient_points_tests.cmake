@@ -220,11 +220,12 @@ elseif(CASE STREQUAL "viewpoints_6" OR CASE STREQUAL "viewpoints_26")
 
 elseif(CASE STREQUAL "viewpoints_file")
   sphere(sphere.xyz 1500)
-  file(WRITE "${WORK}/views.xyz" "# the 8 cube corners\n1 1 1\n1 1 -1\n1 -1 1\n1 -1 -1\n\n-1 1 1\n-1 1 -1\n-1 -1 1\n-1 -1 -1\n")
+  # Scanner positions in the sphere's coordinates (centre 0.3 -0.2 0.5, radius 1.5).
+  file(WRITE "${WORK}/views.xyz" "# 8 scanners around the sphere\n4 4 4\n4 4 -4\n4 -4 4\n4 -4 -4\n\n-4 4 4\n-4 4 -4\n-4 -4 4\n-4 -4 -4\n")
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --viewpoints-file "${WORK}/views.xyz"
                   CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
-  if(NOT err MATCHES "8 viewpoints")
-    message(FATAL_ERROR "stderr does not report 8 viewpoints:\n${err}")
+  if(NOT err MATCHES "8 scanner positions")
+    message(FATAL_ERROR "stderr does not report 8 scanner positions:\n${err}")
   endif()
 
 elseif(CASE STREQUAL "solved_points")

@@ -199,6 +199,9 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>{Point_3(infinity, 0, 0)})),
                std::invalid_argument);
+  for (int count : {0, 7, 27})
+    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_viewcube_viewpoints(count)),
+                 std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>())),
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>{1., 0.})),
@@ -308,15 +311,8 @@ TEST(Hostile, ViewpointsInsideTheShapeOrOnAPointStillOrientEveryPoint)
   // consistent, facing the viewpoint or away from it.
   const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 24);
   const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  // In the normalized frame: the centre of the bounding box, a point inside
-  // and exactly the place of the first sample.
-  namespace internal = CGAL::Orient_by_contraction_visibility::internal;
-  std::vector<std::array<double, 3> > coordinates;
-  for (const Point_3& p : s.points)
-    coordinates.push_back({{p.x(), p.y(), p.z()}});
-  const Point_3 first_sample =
-    internal::normalized_frame(coordinates).to_normalized(s.points[0].x(), s.points[0].y(), s.points[0].z());
-  for (const Point_3& viewpoint : {Point_3(0, 0, 0), Point_3(0.1, -0.2, 0.1), first_sample})
+  // The centre, a point inside and exactly the place of the first sample.
+  for (const Point_3& viewpoint : {Point_3(0, 0, 0), Point_3(0.2, -0.4, 0.2), s.points[0]})
   {
     std::size_t unoriented = 1;
     const std::vector<Vector_3> oriented = orienters::contraction_visibility(

@@ -5,6 +5,7 @@
 #include "orienters.h"
 #include "shapes.h"
 
+#include <boost/property_map/function_property_map.hpp>
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -133,6 +134,67 @@ TEST(EndToEnd, PlanarPatchComesOutOnOneSide)
   const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals);
   for (const Vector_3& n : oriented)
     EXPECT_EQ(n, oriented.front());
+}
+
+/// A wavy open sheet (normals up) moved far from the origin and scaled, as a
+/// scan in its own coordinates: [-1,1]^2 becomes 30 m around (1000, -500, 200).
+shapes::Sample scanned_sheet()
+{
+  shapes::Sample sheet = shapes::wavy_sheet(5000, 0.15, 0., 3);
+  for (Point_3& p : sheet.points)
+    p = Point_3(1000, -500, 200) + 15. * (p - CGAL::ORIGIN);
+  return sheet;
+}
+
+TEST(OpenScans, AScannerPositionInTheScansCoordinatesDecidesTheSideOfAnOpenSheet)
+{
+  const shapes::Sample sheet = scanned_sheet();
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(sheet.points, 18);
+  for (double height : {40., -40.})
+  {
+    const std::vector<Point_3> scanner = {Point_3(1005, -495, 200 + height)};
+    std::size_t unoriented = 1;
+    const double up = ground_truth::outward_share(
+      orienters::contraction_visibility(sheet.points, normals, &unoriented, CGAL::parameters::viewpoints(scanner)),
+      sheet.true_normals);
+    EXPECT_EQ(unoriented, 0u);
+    EXPECT_GE(height > 0 ? up : 1. - up, 0.99) << "scanner at height " << height;
+  }
+}
+
+TEST(OpenScans, EachPointFacesItsOwnSensorGivenByTheViewpointMap)
+{
+  const shapes::Sample sheet = scanned_sheet();
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(sheet.points, 18);
+  for (double height : {40., -40.})
+  {
+    // Two sensors, each point taken by the one on its side of x = 1000.
+    std::vector<Point_3> sensor;
+    for (const Point_3& p : sheet.points)
+      sensor.push_back(Point_3(p.x() < 1000 ? 990 : 1010, -500, 200 + height));
+    const auto sensor_map = boost::make_function_property_map<orienters::Indexed_point>(
+      [&](const orienters::Indexed_point& e) { return sensor[std::get<2>(e)]; });
+    std::size_t unoriented = 1;
+    const double up = ground_truth::outward_share(
+      orienters::contraction_visibility(sheet.points, normals, &unoriented,
+                                        CGAL::parameters::viewpoint_map(sensor_map)),
+      sheet.true_normals);
+    EXPECT_EQ(unoriented, 0u);
+    EXPECT_GE(height > 0 ? up : 1. - up, 0.99) << "sensors at height " << height;
+  }
+}
+
+TEST(OpenScans, EveryViewcubeSizeOrientsASphere)
+{
+  const shapes::Sample sphere = shapes::sphere(5000, Point_3(1, 2, 3), 2., 4);
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(sphere.points, 18);
+  for (int count : {6, 14, 26})
+    EXPECT_GE(ground_truth::outward_share(
+                orienters::contraction_visibility(sphere.points, normals, nullptr,
+                                                  CGAL::parameters::number_of_viewcube_viewpoints(count)),
+                sphere.true_normals),
+              0.999)
+      << count << " viewpoints";
 }
 
 struct Mesh_case

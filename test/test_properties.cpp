@@ -116,6 +116,30 @@ TEST_F(Properties, TranslationAndUniformScalingChangeNoSign)
   }
 }
 
+TEST_F(Properties, ViewpointsMovedWithThePointsChangeNoSign)
+{
+  // Viewpoints are given in the input's coordinates: the same similarity
+  // applied to the points and the scanner positions gives the same signs.
+  const Random_input input = random_input(random);
+  const std::vector<Point_3> scanners = {Point_3(4, -3, 5), Point_3(-5, 2, -1)};
+  const auto with_scanners = [](const std::vector<Point_3>& v) { return CGAL::parameters::viewpoints(v); };
+  const std::vector<Vector_3> reference =
+    orienters::contraction_visibility(input.sample.points, input.unoriented, nullptr, with_scanners(scanners));
+  std::uniform_real_distribution<double> exponent(-6., 6.), offset(-1e3, 1e3);
+  const double scale = std::pow(10., exponent(random));
+  const Vector_3 translation(offset(random), offset(random), offset(random));
+  const auto move = [&](const std::vector<Point_3>& points) {
+    std::vector<Point_3> moved;
+    for (const Point_3& p : points)
+      moved.push_back(Point_3(0, 0, 0) + scale * (p - Point_3(0, 0, 0)) + translation);
+    return moved;
+  };
+  SCOPED_TRACE("scale " + std::to_string(scale));
+  expect_same_signs(orienters::contraction_visibility(move(input.sample.points), input.unoriented, nullptr,
+                                                      with_scanners(move(scanners))),
+                    reference);
+}
+
 TEST_F(Properties, CubeSymmetriesMapTheOrientationOntoItself)
 {
   const Random_input input = random_input(random);

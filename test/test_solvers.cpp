@@ -240,7 +240,8 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
     std::vector<Vector> oriented;
     std::size_t scales_done = 0;
     EXPECT_TRUE(internal::smooth_votes(counting, s.neighborhoods.graph, component, number_of_components, must_agree,
-                                       points, contracted, s.normals, votes, 1., scales,
+                                       s.normals, internal::side_votes(s.normals, points, contracted, votes), 1.,
+                                       scales,
                                        [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
     EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
     solves = counting.solves;

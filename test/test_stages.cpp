@@ -236,6 +236,47 @@ TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
   const Voted_points count = s.count_voted(votes);
   EXPECT_GT(count.voted, s.sphere.points.size() / 2);
   EXPECT_EQ(count.right, count.voted);
+  // As side votes: positive exactly where N_vv keeps the input normal.
+  const std::vector<double> side = internal::side_votes(s.unoriented, s.sphere.points, s.contracted, votes);
+  for (std::size_t i = 0; i < side.size(); ++i)
+    if (votes[i] != 0)
+      EXPECT_EQ(side[i] > 0., s.unoriented[i] * s.sphere.true_normals[i] > 0.) << i;
+}
+
+TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
+{
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
+  std::vector<Vector> normals;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    normals.push_back(i % 2 ? sphere.true_normals[i] : -sphere.true_normals[i]);
+  std::vector<int> facing;
+  ASSERT_TRUE(internal::facing_votes<CGAL::Sequential_tag>(sphere.points, normals, {Point(0, 0, 3)}, 1.,
+                                                           [](std::size_t) { return true; }, facing));
+  // Hidden point removal also sees a few points just past the horizon, at grazing angles.
+  std::size_t seen = 0, right = 0;
+  for (std::size_t i = 0; i < facing.size(); ++i)
+  {
+    if (facing[i] == 0)
+      continue;
+    ++seen;
+    const Vector to_scanner = Point(0, 0, 3) - sphere.points[i];
+    const double cosine = sphere.true_normals[i] * to_scanner / std::sqrt(to_scanner.squared_length());
+    if (facing[i] == (i % 2 ? 1 : -1))
+      ++right;
+    else
+      EXPECT_LT(cosine, 0.2) << i << " is not at a grazing angle";
+  }
+  EXPECT_GT(seen, sphere.points.size() / 4);
+  EXPECT_GE(double(right), 0.9 * double(seen));
+
+  // A sensor per point, on the outside: every side vote says outward, weighted.
+  std::vector<Point> sensors;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    sensors.push_back(sphere.points[i] + 2. * sphere.true_normals[i]);
+  std::vector<double> side(sphere.points.size(), 0.);
+  internal::add_facing_votes(normals, sphere.points, {}, sensors, 3., side);
+  for (std::size_t i = 0; i < side.size(); ++i)
+    EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;
 }
 
 TEST(VisibilityVoting, CancelStopsBetweenRounds)
@@ -354,7 +395,7 @@ TEST(Smoothing, FillsZeroConfidencePointsFromTheirNeighbours)
 
 TEST(Smoothing, ComponentsWithoutVotesAreConstrained)
 {
-  const std::vector<int> votes = {0, 3, 0, 0};
+  const std::vector<double> votes = {0., -3., 0., 0.};
   const std::vector<std::size_t> component = {0, 0, 1, 1};
   EXPECT_EQ(internal::visibility_weights(votes, component, 2), (std::vector<double>{0., 9., 1., 1.}));
 }

@@ -112,15 +112,16 @@ Orientation:
                              mst: CGAL::mst_orient_normals();
                              none: keep the normals as they are (to render or
                              reconstruct an oriented file)
-  contraction-visibility, in the frame where the points' bounding box is
-  centred at the origin with a diagonal of 1.6:
+  contraction-visibility:
   --neighbors K              nearest neighbours, of which the K/2 closest in
                              the tangent-favoured distance are kept
                              (default @K@, at least 2)
   --viewpoints N             6 (cube face centres), 14 (face centres and
                              corners: default) or 26 (and edge midpoints) on
-                             the cube [-1,1]^3
-  --viewpoints-file FILE     viewpoints, one "x y z" per line
+                             a cube around the points' bounding box
+  --viewpoints-file FILE     scanner positions in INPUT's coordinates, one
+                             "x y z" per line, instead of the cube: what a
+                             scanner sees faces it
   --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
                              (default @G@; G > 0)
   --attraction-weight W      W_H of the contraction (default @WH@; W > 0)

@@ -11,12 +11,14 @@
 #include <CGAL/Orient_by_contraction_visibility/named_parameters.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/unique_points.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/orientable_input.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/screened_laplacian_solver.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/contraction.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/hidden_point_removal.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/scanner_votes.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
@@ -79,44 +81,19 @@ struct Defaults
   /// the paper; lower shares lose up to 19 points (doc/tuning.md, "Samples of
   /// the views").
   static constexpr double view_sample_share = 1.;
+  static constexpr std::size_t number_of_viewcube_viewpoints = 14; // Section 3.2
 };
 
 namespace internal {
 
-/// Unit vector of (x, y, z), or false for a zero or non-finite vector.
-/// Scaled by the largest coordinate first so that tiny vectors do not vanish.
-inline bool unit_vector(double x, double y, double z, Vector& unit)
+/// Appends the sensor position of `key` (non-finite coordinates: no sensor vote).
+template <typename ViewpointMap, typename Key>
+void read_sensor(const ViewpointMap& viewpoint_map, const Key& key, std::vector<std::array<double, 3> >& sensors)
 {
-  const double largest = (std::max)({std::abs(x), std::abs(y), std::abs(z)});
-  if (!(largest > 0.) || !std::isfinite(largest))
-    return false;
-  const Vector scaled(x / largest, y / largest, z / largest);
-  unit = scaled / std::sqrt(scaled.squared_length());
-  return true;
+  sensors.push_back(coordinates(get(viewpoint_map, key)));
 }
-
-template <typename PointLike>
-std::array<double, 3> coordinates(const PointLike& p)
-{
-  return {{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
-}
-
-/// A point can be oriented when its coordinates are finite and its normal is
-/// finite and non-zero; `unit` receives the normal scaled to unit length.
-template <typename PointLike, typename VectorLike>
-bool orientable_normal(const PointLike& p, const VectorLike& n, Vector& unit)
-{
-  const std::array<double, 3> c = coordinates(p);
-  return std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]) &&
-         unit_vector(CGAL::to_double(n.x()), CGAL::to_double(n.y()), CGAL::to_double(n.z()), unit);
-}
-
-template <typename PointLike, typename VectorLike>
-bool is_orientable(const PointLike& p, const VectorLike& n)
-{
-  Vector unit;
-  return orientable_normal(p, n, unit);
-}
+template <typename Key>
+void read_sensor(internal_np::Param_not_found, const Key&, std::vector<std::array<double, 3> >&) {}
 
 template <typename ConfidenceMap, typename Key>
 void put_confidence(const ConfidenceMap& confidence_map, Key& key, int vote)
@@ -145,7 +122,7 @@ constexpr double neighborhoods_done = 0.08;
 constexpr double contraction_done = 0.15;
 constexpr double voting_done = 0.90;
 
-/// Steps 6-7 from the votes, each standing for `vote_scale` views (the
+/// Steps 6-7 from the side votes (visibility_voting.h), each standing for `vote_scale` views (the
 /// inverse of the share of the points each view saw): for each scale of the confidence weights, the
 /// visibility-confidence-weighted smoothing (eq. 4), the majority-determined
 /// smoothing (eq. 5) and N_out = Flip(N_in, N_sm). Each piece keeps its most
@@ -157,22 +134,21 @@ template <typename Solver>
 bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
                   const std::vector<std::size_t>& component, std::size_t number_of_components,
                   const std::vector<std::pair<std::size_t, std::size_t> >& must_agree,
-                  const std::vector<Point>& points, const std::vector<Point>& contracted,
-                  const std::vector<Vector>& input_normals, const std::vector<int>& votes, double vote_scale,
+                  const std::vector<Vector>& input_normals, const std::vector<double>& votes, double vote_scale,
                   const std::vector<double>& confidence_weight_scales,
                   const std::function<bool(std::size_t)>& scale_done,
                   const std::function<void(const std::vector<Vector>&)>& first_smoothing,
                   std::vector<Vector>& oriented)
 {
-  const std::vector<Vector> voted = orient_by_votes(input_normals, points, contracted, votes);
+  const std::vector<Vector> voted = orient_by_side_votes(input_normals, votes);
   const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
-  int largest_vote = 0;
-  for (int c : votes)
+  double largest_vote = 0.;
+  for (double c : votes)
     largest_vote = (std::max)(largest_vote, std::abs(c));
   // W(c) = alpha c^2 of the vote c * vote_scale the views would have given all together.
   const double vote_weight = vote_scale * vote_scale;
   const double majority_confidence =
-    largest_vote > 0 ? vote_weight * double(largest_vote) * double(largest_vote) : 1.;
+    largest_vote > 0. ? vote_weight * largest_vote * largest_vote : 1.;
   std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
   std::vector<Vector> previous_smoothed;
   oriented = input_normals;
@@ -202,7 +178,7 @@ bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
       majority_smoothed = consistent;
     const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
     const std::vector<std::size_t> count = disagreements(must_agree, candidate, component, number_of_components);
-    for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t i = 0; i < input_normals.size(); ++i)
       if (count[component[i]] < fewest_disagreements[component[i]])
         oriented[i] = candidate[i];
     for (std::size_t c = 0; c < number_of_components; ++c)
@@ -218,6 +194,8 @@ bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
 struct Visibility_setup
 {
   std::vector<Point> viewpoints;
+  bool viewpoints_are_scanners = false; // given by the user: they also vote by facing (scanner_votes.h)
+  std::vector<Point> sensors;           // the sensor position of each point, or empty
   std::vector<std::size_t> viewpoint_group;
   double agreement_threshold = 0.;
   double sample_share = 1.; // requested share of the points each view sees
@@ -259,20 +237,36 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
 
   // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
   const std::vector<Point>& viewpoints = visibility.viewpoints;
-  const auto views_done = [&](std::size_t done) {
-    return progress.report(contraction_done +
-                           (voting_done - contraction_done) * double(done) / double(viewpoints.size()));
+  const std::size_t views = viewpoints.size() * (visibility.viewpoints_are_scanners ? 2 : 1);
+  const auto views_done_after = [&](std::size_t before) {
+    return [&, before](std::size_t done) {
+      return progress.report(contraction_done +
+                             (voting_done - contraction_done) * double(before + done) / double(views));
+    };
   };
   // With a single viewpoint there is no second group to compare with.
   const bool check_undecided = visibility.agreement_threshold > 0. && viewpoints.size() >= 2;
   std::vector<std::vector<int> > group_votes;
   const double sample_share = view_share(points.size(), visibility.sample_share);
   if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, sample_share,
-                                        views_done, votes,
+                                        views_done_after(0), votes,
                                         visibility.viewpoint_group, check_undecided ? &group_votes : nullptr))
     return false;
+  std::vector<int> facing;
+  if (visibility.viewpoints_are_scanners &&
+      !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, hpr_radius_exponent,
+                                    views_done_after(viewpoints.size()), facing))
+    return false;
+  // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
+  const double facing_weight = double(viewpoints.size()) * sample_share;
+  const auto with_facing = [&](const std::vector<int>& contraction_votes) {
+    std::vector<double> side = side_votes(input_normals, points, contracted, contraction_votes);
+    add_facing_votes(input_normals, points, facing, visibility.sensors, facing_weight, side);
+    return side;
+  };
+  const std::vector<double> side = with_facing(votes);
   if (observe)
-    observe("voted", points, orient_by_votes(input_normals, points, contracted, votes));
+    observe("voted", points, orient_by_side_votes(input_normals, side));
 
   // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
   const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
@@ -284,8 +278,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
   };
   const auto scale_done = [&](std::size_t) { return step_done(); };
-  if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points, contracted,
-                    input_normals, votes, 1. / sample_share, confidence_weight_scales, scale_done,
+  if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree,
+                    input_normals, side, 1. / sample_share, confidence_weight_scales, scale_done,
                     [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
     return false;
 
@@ -294,8 +288,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   {
     std::array<std::vector<Vector>, 2> group_oriented;
     for (std::size_t g = 0; g < 2; ++g)
-      if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree, points,
-                        contracted, input_normals, group_votes[g], 1. / sample_share, confidence_weight_scales,
+      if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree,
+                        input_normals, with_facing(group_votes[g]), 1. / sample_share, confidence_weight_scales,
                         scale_done,
                         nullptr, group_oriented[g]))
         return false;
@@ -314,23 +308,40 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   return true;
 }
 
+/// The viewpoints a user gave, in the input's coordinates; empty for the
+/// default viewcube, which is placed in the normalized frame.
 template <typename ViewpointRange>
-std::vector<Point> to_internal_viewpoints(const ViewpointRange& range)
+std::vector<std::array<double, 3> > given_viewpoints(const ViewpointRange& range)
 {
-  std::vector<Point> viewpoints;
+  std::vector<std::array<double, 3> > viewpoints;
   for (const auto& v : range)
   {
-    const std::array<double, 3> c = coordinates(v);
-    if (!std::isfinite(c[0]) || !std::isfinite(c[1]) || !std::isfinite(c[2]))
+    viewpoints.push_back(coordinates(v));
+    if (!is_finite(viewpoints.back()))
       throw std::invalid_argument("orient_by_contraction_visibility: a viewpoint has a non-finite coordinate");
-    viewpoints.emplace_back(c[0], c[1], c[2]);
   }
   if (viewpoints.empty())
     throw std::invalid_argument("orient_by_contraction_visibility: the viewpoint range is empty");
   return viewpoints;
 }
 
-inline std::vector<Point> to_internal_viewpoints(internal_np::Param_not_found) { return viewcube_viewpoints(); }
+inline std::vector<std::array<double, 3> > given_viewpoints(internal_np::Param_not_found) { return {}; }
+
+/// The viewpoints in the normalized frame: the given ones mapped to it, or the viewcube of that size.
+inline std::vector<Point> normalized_viewpoints(const std::vector<std::array<double, 3> >& given,
+                                                std::size_t viewcube_size, const Normalized_frame& frame)
+{
+  if (given.empty())
+    return viewcube_viewpoints(viewcube_size);
+  std::vector<Point> viewpoints;
+  for (const std::array<double, 3>& c : given)
+  {
+    viewpoints.push_back(frame.to_normalized(c[0], c[1], c[2]));
+    if (!is_finite(coordinates(viewpoints.back())))
+      throw std::invalid_argument("orient_by_contraction_visibility: a viewpoint is too far from the points");
+  }
+  return viewpoints;
+}
 
 template <typename ScaleRange>
 std::vector<double> to_scales(const ScaleRange& range)
@@ -425,10 +436,34 @@ inline void check_parameter(bool valid, const char* message)
        \cgalParamDefault{1/(5E), E the mean distance of a point to its k nearest neighbours}
      \cgalParamNEnd
      \cgalParamNBegin{viewpoints}
-       \cgalParamDescription{the viewpoints of the visibility voting, in the normalized frame
-                             (bounding box centred at the origin, diagonal 1.6)}
+       \cgalParamDescription{the scanner positions, in the points' own coordinates (the frame of
+                             `point_map`): they replace the viewcube in the visibility voting, and
+                             each point that one of them sees (hidden point removal of the points
+                             alone) also votes for the side of its normal that faces it, as much
+                             as all the viewpoints agreeing. The facing votes decide open sheets,
+                             which have no inside (an airborne scan: one position above it gives
+                             98.6 % of CGAL's `b9_training.ply` up, against 39.6 % with the
+                             viewcube). Give only positions the points were seen from: a viewpoint
+                             behind a one-sided scan votes for its back}
        \cgalParamType{a range of points with `x()`, `y()`, `z()`, not empty, finite}
-       \cgalParamDefault{the 14 centres of the faces and corners of the cube [-1,1]^3}
+       \cgalParamDefault{the viewcube of `number_of_viewcube_viewpoints`, which does not vote by facing}
+     \cgalParamNEnd
+     \cgalParamNBegin{number_of_viewcube_viewpoints}
+       \cgalParamDescription{when no `viewpoints` are given, the viewpoints on the cube [-1,1]^3 around
+                             the bounding box centred at the origin with a diagonal of 1.6: 6 (the
+                             face centres), 14 (and the corners, the paper's) or 26 (and the edge
+                             midpoints)}
+       \cgalParamType{`std::size_t`: 6, 14 or 26}
+       \cgalParamDefault{14}
+     \cgalParamNEnd
+     \cgalParamNBegin{viewpoint_map}
+       \cgalParamDescription{a property map associating with each point the position of the sensor
+                             that acquired it, in the points' own coordinates (E57 and many PLY
+                             exports carry it): the point votes for the side of its normal facing
+                             its sensor, as much as all the viewpoints agreeing. A non-finite
+                             position gives no vote}
+       \cgalParamType{a model of `ReadablePropertyMap` with a value type with `x()`, `y()`, `z()`}
+       \cgalParamDefault{none}
      \cgalParamNEnd
      \cgalParamNBegin{hpr_radius_exponent}
        \cgalParamDescription{gamma of the hidden point removal: the flipping sphere's radius is
@@ -541,7 +576,10 @@ inline void check_parameter(bool valid, const char* message)
 
    \throws std::invalid_argument, before anything is read or written, when a
    parameter has an impossible value (k = 0, a non-positive or non-finite
-   weight, a non-finite gamma, an empty or non-finite viewpoint range, no
+   weight, a non-finite gamma, an empty or non-finite viewpoint range, a
+   viewpoint too far from the points to be mapped to the normalized frame
+   (only then after reading the points, still before writing), a viewcube
+   size other than 6, 14 or 26, no
    point to solve, an agreement threshold outside [0, 1], a view sample share
    outside (0, 1]).
    Bad data (empty range, non-finite coordinates, zero normals, duplicates,
@@ -586,9 +624,16 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
   const double hpr_radius_exponent = choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent),
                                                       oriented::Defaults::hpr_radius_exponent);
   oriented::internal::Visibility_setup visibility;
-  visibility.viewpoints = oriented::internal::to_internal_viewpoints(get_parameter(np, internal_np::viewpoints));
+  const std::vector<std::array<double, 3> > given_viewpoints =
+    oriented::internal::given_viewpoints(get_parameter(np, internal_np::viewpoints));
+  const std::size_t viewcube_size = choose_parameter(get_parameter(np, internal_np::number_of_viewcube_viewpoints),
+                                                     oriented::Defaults::number_of_viewcube_viewpoints);
+  oriented::internal::check_parameter(viewcube_size == 6 || viewcube_size == 14 || viewcube_size == 26,
+                                      "number_of_viewcube_viewpoints must be 6, 14 or 26");
   visibility.viewpoint_group = oriented::internal::viewpoint_groups(
-    visibility.viewpoints.size(), parameters::is_default_parameter<NamedParameters, internal_np::viewpoints_t>::value);
+    given_viewpoints.empty() ? oriented::internal::viewcube_viewpoints(viewcube_size).size() : given_viewpoints.size(),
+    given_viewpoints.empty());
+  visibility.viewpoints_are_scanners = !given_viewpoints.empty();
   visibility.agreement_threshold = choose_parameter(get_parameter(np, internal_np::viewpoint_agreement_threshold),
                                                     oriented::Defaults::viewpoint_agreement_threshold);
   visibility.sample_share = choose_parameter(get_parameter(np, internal_np::view_sample_share),
@@ -618,8 +663,11 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
   const oriented::internal::Stage_observer observe =
     choose_parameter(get_parameter(np, internal_np::stage_observer), oriented::internal::Stage_observer());
 
-  // Read the orientable points, in range order.
-  std::vector<std::array<double, 3> > coordinates;
+  // Read the orientable points, in range order, and their sensors when given.
+  typedef typename internal_np::Lookup_named_param_def<internal_np::viewpoint_map_t, NamedParameters,
+                                                       internal_np::Param_not_found>::type Viewpoint_map;
+  const Viewpoint_map viewpoint_map = get_parameter(np, internal_np::viewpoint_map);
+  std::vector<std::array<double, 3> > coordinates, sensors;
   std::vector<Vector> input_normals;
   for (const auto& element : points)
   {
@@ -630,6 +678,7 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     {
       coordinates.push_back(oriented::internal::coordinates(p));
       input_normals.push_back(unit);
+      oriented::internal::read_sensor(viewpoint_map, element, sensors);
     }
   }
 
@@ -640,12 +689,14 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     // Exact duplicates are oriented once, by their first copy.
     std::vector<std::size_t> representative;
     const std::size_t locations = oriented::internal::merge_duplicates(coordinates, representative);
-    std::vector<std::array<double, 3> > unique_coordinates(locations);
+    std::vector<std::array<double, 3> > unique_coordinates(locations), unique_sensors(sensors.empty() ? 0 : locations);
     std::vector<Vector> unique_normals(locations);
     for (std::size_t i = coordinates.size(); i-- > 0;)
     {
       unique_coordinates[representative[i]] = coordinates[i];
       unique_normals[representative[i]] = input_normals[i];
+      if (!sensors.empty())
+        unique_sensors[representative[i]] = sensors[i];
     }
     // Step 1: the normalized frame.
     const oriented::internal::Normalized_frame frame = oriented::internal::normalized_frame(unique_coordinates);
@@ -653,6 +704,7 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     normalized.reserve(locations);
     for (const std::array<double, 3>& c : unique_coordinates)
       normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
+    visibility.viewpoints = oriented::internal::normalized_viewpoints(given_viewpoints, viewcube_size, frame);
     // Steps 2-7, on a subset of a large set (solved_subset.h).
     const std::vector<std::size_t> solved =
       oriented::internal::solved_subset(unique_coordinates, std::size_t(maximum_solved));
@@ -663,6 +715,11 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
     {
       subset_points.push_back(normalized[solved[i]]);
       subset_normals.push_back(unique_normals[solved[i]]);
+    }
+    for (std::size_t i = 0; !unique_sensors.empty() && i < solved.size(); ++i)
+    {
+      const std::array<double, 3>& c = unique_sensors[solved[i]];
+      visibility.sensors.push_back(frame.to_normalized(c[0], c[1], c[2]));
     }
     // Progress: solving takes most of a large set's time, carrying the rest.
     const double solving_share = all_solved ? 1. : 0.9;

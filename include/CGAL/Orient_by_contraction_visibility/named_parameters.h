@@ -36,6 +36,8 @@ enum stage_observer_t { stage_observer };
 enum maximum_number_of_solved_points_t { maximum_number_of_solved_points };
 enum viewpoint_agreement_threshold_t { viewpoint_agreement_threshold };
 enum view_sample_share_t { view_sample_share };
+enum viewpoint_map_t { viewpoint_map };
+enum number_of_viewcube_viewpoints_t { number_of_viewcube_viewpoints };
 
 } // namespace internal_np
 
@@ -71,6 +73,9 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(viewpoint_agreement_threshold_t, viewpoint_agreement_threshold,
                            viewpoint_agreement_threshold)
   CGAL_add_named_parameter(view_sample_share_t, view_sample_share, view_sample_share)
+  CGAL_add_named_parameter(viewpoint_map_t, viewpoint_map, viewpoint_map)
+  CGAL_add_named_parameter(number_of_viewcube_viewpoints_t, number_of_viewcube_viewpoints,
+                           number_of_viewcube_viewpoints)
 #undef CGAL_add_named_parameter
 };
 
@@ -104,6 +109,8 @@ CGAL_add_orientation_parameter(stage_observer_t, stage_observer)
 CGAL_add_orientation_parameter(maximum_number_of_solved_points_t, maximum_number_of_solved_points)
 CGAL_add_orientation_parameter(viewpoint_agreement_threshold_t, viewpoint_agreement_threshold)
 CGAL_add_orientation_parameter(view_sample_share_t, view_sample_share)
+CGAL_add_orientation_parameter(viewpoint_map_t, viewpoint_map)
+CGAL_add_orientation_parameter(number_of_viewcube_viewpoints_t, number_of_viewcube_viewpoints)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

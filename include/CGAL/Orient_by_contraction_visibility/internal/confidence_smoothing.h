@@ -26,20 +26,22 @@ inline std::vector<Vector> flip(const std::vector<Vector>& a, const std::vector<
   return flipped;
 }
 
-/// Weights W(c_i) = c_i^2 of eq. 4. Every point of a component of the
-/// neighbour graph whose votes are all zero gets weight 1 instead, which pins
-/// that component to its input orientation (N_vv = N_in there) and keeps the
-/// system non-singular; the majority step then makes it consistent.
-inline std::vector<double> visibility_weights(const std::vector<int>& votes, const std::vector<std::size_t>& component,
+/// Weights W(c_i) = c_i^2 of eq. 4, c_i a side vote (visibility_voting.h).
+/// Every point of a component of the neighbour graph whose votes are all zero
+/// gets weight 1 instead, which pins that component to its input orientation
+/// (N_vv = N_in there) and keeps the system non-singular; the majority step
+/// then makes it consistent.
+inline std::vector<double> visibility_weights(const std::vector<double>& votes,
+                                              const std::vector<std::size_t>& component,
                                               std::size_t number_of_components)
 {
   std::vector<char> has_vote(number_of_components, 0);
   for (std::size_t i = 0; i < votes.size(); ++i)
-    if (votes[i] != 0)
+    if (votes[i] != 0.)
       has_vote[component[i]] = 1;
   std::vector<double> weights(votes.size());
   for (std::size_t i = 0; i < votes.size(); ++i)
-    weights[i] = has_vote[component[i]] ? double(votes[i]) * double(votes[i]) : 1.;
+    weights[i] = has_vote[component[i]] ? votes[i] * votes[i] : 1.;
   return weights;
 }
 

@@ -23,9 +23,11 @@ namespace CGAL {
 namespace Orient_by_contraction_visibility {
 namespace internal {
 
-/// The 14 default viewpoints (paper, Section 3.2): the six face centres and
-/// the eight corners of the cube [-1,1]^3 around the normalized shape.
-inline std::vector<Point> viewcube_viewpoints()
+/// The viewcube: the viewpoints on the cube [-1,1]^3 around the normalized
+/// shape. The default 14 are the paper's (Section 3.2): the six face centres,
+/// then the eight corners; 6 keeps the face centres, 26 adds the twelve edge
+/// midpoints.
+inline std::vector<Point> viewcube_viewpoints(std::size_t count = 14)
 {
   std::vector<Point> viewpoints;
   for (int axis = 0; axis < 3; ++axis)
@@ -35,10 +37,21 @@ inline std::vector<Point> viewcube_viewpoints()
       c[axis] = side;
       viewpoints.emplace_back(c[0], c[1], c[2]);
     }
-  for (double x : {-1., 1.})
-    for (double y : {-1., 1.})
-      for (double z : {-1., 1.})
-        viewpoints.emplace_back(x, y, z);
+  if (count >= 14)
+    for (double x : {-1., 1.})
+      for (double y : {-1., 1.})
+        for (double z : {-1., 1.})
+          viewpoints.emplace_back(x, y, z);
+  if (count >= 26)
+    for (int axis = 0; axis < 3; ++axis)
+      for (double s : {-1., 1.})
+        for (double t : {-1., 1.})
+        {
+          double c[3] = {0., 0., 0.};
+          c[(axis + 1) % 3] = s;
+          c[(axis + 2) % 3] = t;
+          viewpoints.emplace_back(c[0], c[1], c[2]);
+        }
   return viewpoints;
 }
 
@@ -89,6 +102,35 @@ inline void mark_visible_sample(const std::vector<Point>& both, const std::vecto
   }
 }
 
+/// Runs `mark(view, visible)` for each view, in rounds of as many views as
+/// can run at once, then `count(view, visible)` for the views of the round in
+/// order on the calling thread, then `views_done(views so far)`, which stops
+/// (returning false) when it returns false.
+template <typename ConcurrencyTag, typename Mark, typename Count>
+bool views_in_rounds(std::size_t number_of_views, const Mark& mark, const Count& count,
+                     const std::function<bool(std::size_t)>& views_done)
+{
+  const bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+  const std::size_t round_size =
+    parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : 1;
+  std::vector<std::vector<char> > visible(round_size);
+  for (std::size_t first = 0; first < number_of_views; first += round_size)
+  {
+    const std::size_t views = (std::min)(round_size, number_of_views - first);
+    CGAL::for_each<ConcurrencyTag>(
+      CGAL::make_range(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(views)),
+      [&](std::size_t v) {
+        mark(first + v, visible[v]);
+        return true;
+      });
+    for (std::size_t v = 0; v < views; ++v)
+      count(first + v, visible[v]);
+    if (!views_done(first + views))
+      return false;
+  }
+  return true;
+}
+
 /// The votes c_i. Viewpoints are processed in rounds of as many views as can
 /// run at once; `views_done(count)` is called on the calling thread after each
 /// round and stops the voting (returning false) when it returns false.
@@ -131,31 +173,20 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
     for (const Point& p : points)
       pair_hash.push_back(coordinate_hash({{p.x(), p.y(), p.z()}}));
 
-  const bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
-  const std::size_t round_size =
-    parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : 1;
-  std::vector<std::vector<char> > visible(round_size);
-  for (std::size_t first = 0; first < viewpoints.size(); first += round_size)
-  {
-    const std::size_t count = (std::min)(round_size, viewpoints.size() - first);
-    CGAL::for_each<ConcurrencyTag>(
-      CGAL::make_range(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(count)),
-      [&](std::size_t v) {
-        mark_visible_sample(both, pair_hash, first + v, viewpoints[first + v], sample_share, radius_exponent,
-                            visible[v]);
-        return true;
-      });
-    for (std::size_t v = 0; v < count; ++v)
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const int vote = int(visible[v][i]) - int(visible[v][n + i]);
-        votes[i] += vote;
-        if (group_votes)
-          (*group_votes)[group_of_viewpoint[first + v]][i] += vote;
-      }
-    if (!views_done(first + count))
-      return false;
-  }
+  const auto mark = [&](std::size_t view, std::vector<char>& visible) {
+    mark_visible_sample(both, pair_hash, view, viewpoints[view], sample_share, radius_exponent, visible);
+  };
+  const auto count = [&](std::size_t view, const std::vector<char>& visible) {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const int vote = int(visible[i]) - int(visible[n + i]);
+      votes[i] += vote;
+      if (group_votes)
+        (*group_votes)[group_of_viewpoint[view]][i] += vote;
+    }
+  };
+  if (!views_in_rounds<ConcurrencyTag>(viewpoints.size(), mark, count, views_done))
+    return false;
   for (std::size_t i = 0; i < n; ++i)
     if (points[i] == contracted[i])
     {
@@ -167,15 +198,40 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
   return true;
 }
 
+/// +1 when `normal` faces `from` seen from `point`, -1 when it faces away, 0 on the edge.
+inline int facing_side(const Vector& normal, const Point& point, const Point& from)
+{
+  const double d = normal * (from - point);
+  return d > 0. ? 1 : (d < 0. ? -1 : 0);
+}
+
+/// The paper's votes as side votes: c_i sign(n_i . (x_i - x'_i)), positive
+/// where N_vv keeps the input normal, negative where it flips it, 0 where the
+/// contraction did not move the point along its normal.
+inline std::vector<double> side_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
+                                      const std::vector<Point>& contracted, const std::vector<int>& votes)
+{
+  std::vector<double> side(normals.size());
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    side[i] = double(votes[i]) * double(facing_side(normals[i], contracted[i], points[i]));
+  return side;
+}
+
+/// The normals flipped where their side vote is negative.
+inline std::vector<Vector> orient_by_side_votes(const std::vector<Vector>& normals, const std::vector<double>& side)
+{
+  std::vector<Vector> oriented(normals);
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    if (side[i] < 0.)
+      oriented[i] = -normals[i];
+  return oriented;
+}
+
 /// N_vv: n_i flipped where c_i (n_i . v_i) < 0.
 inline std::vector<Vector> orient_by_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
                                            const std::vector<Point>& contracted, const std::vector<int>& votes)
 {
-  std::vector<Vector> oriented(normals);
-  for (std::size_t i = 0; i < normals.size(); ++i)
-    if (double(votes[i]) * (normals[i] * (points[i] - contracted[i])) < 0.)
-      oriented[i] = -normals[i];
-  return oriented;
+  return orient_by_side_votes(normals, side_votes(normals, points, contracted, votes));
 }
 
 } // namespace internal

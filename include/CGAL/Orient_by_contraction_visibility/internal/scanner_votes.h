@@ -1,0 +1,64 @@
+// Step 5, with known scanner positions: facing votes. A scanner sees the
+// front of what it scans, so a point that a given viewpoint sees (the hidden
+// point removal of the input points alone) votes for the side of its normal
+// that faces the viewpoint; a point whose own sensor position is known votes
+// for the side facing it. These votes do not need an inside: they decide open
+// sheets, where the contraction moves a point within its sheet and the
+// visibility of the input and contracted points (the paper's votes) says
+// nothing. They are added to the paper's votes, in the same units (side votes
+// below), each counting as much as all the viewpoints agreeing.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCANNER_VOTES_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCANNER_VOTES_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
+
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// For each point, the viewpoints that see it (hidden point removal of
+/// `points` alone) on the side its normal faces minus those that see it from
+/// behind. `views_done` as in visibility_votes().
+template <typename ConcurrencyTag>
+bool facing_votes(const std::vector<Point>& points, const std::vector<Vector>& normals,
+                  const std::vector<Point>& viewpoints, double radius_exponent,
+                  const std::function<bool(std::size_t)>& views_done, std::vector<int>& facing)
+{
+  const std::size_t n = points.size();
+  facing.assign(n, 0);
+  const auto mark = [&](std::size_t view, std::vector<char>& visible) {
+    mark_visible_points(points, viewpoints[view], radius_exponent, visible);
+  };
+  const auto count = [&](std::size_t view, const std::vector<char>& visible) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (visible[i])
+        facing[i] += facing_side(normals[i], points[i], viewpoints[view]);
+  };
+  return views_in_rounds<ConcurrencyTag>(viewpoints.size(), mark, count, views_done);
+}
+
+/// Adds `weight` times each point's facing vote to `side`: the vote of the
+/// given viewpoints (`facing`, may be empty) and of the point's own sensor
+/// (`sensors`, one position per point, may be empty).
+inline void add_facing_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
+                             const std::vector<int>& facing, const std::vector<Point>& sensors, double weight,
+                             std::vector<double>& side)
+{
+  for (std::size_t i = 0; i < side.size(); ++i)
+  {
+    int vote = facing.empty() ? 0 : facing[i];
+    if (!sensors.empty())
+      vote += facing_side(normals[i], points[i], sensors[i]);
+    side[i] += weight * double(vote);
+  }
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif

@@ -5,6 +5,9 @@
 #include "orienters.h"
 #include "shapes.h"
 
+#include <CGAL/Point_set_3.h>
+#include <CGAL/Point_set_3/IO.h>
+
 #include <boost/property_map/function_property_map.hpp>
 #include <gtest/gtest.h>
 
@@ -195,6 +198,42 @@ TEST(OpenScans, EveryViewcubeSizeOrientsASphere)
                 sphere.true_normals),
               0.999)
       << count << " viewpoints";
+}
+
+TEST(OpenScans, OneSidedScansComeOutOnTheirScannedSide)
+{
+  // CGAL's one-sided scans of a hippo, in pieces, with their scanner's normals as truth: the
+  // viewcube sees them from both sides (83.75 % of hippo1 before pieces seen so were voted
+  // from one side).
+  for (const char* name : {"hippo1.ply", "hippo2.ply"})
+  {
+    CGAL::Point_set_3<Point_3> scan;
+    ASSERT_TRUE(CGAL::IO::read_point_set(std::string(CGAL_DATA_DIR) + "/points_3/" + name, scan)) << name;
+    ASSERT_TRUE(scan.has_normal_map());
+    const std::vector<Point_3> points(scan.points().begin(), scan.points().end());
+    const std::vector<Vector_3> truth(scan.normals().begin(), scan.normals().end());
+    std::size_t unoriented = 1;
+    const std::vector<Vector_3> oriented =
+      orienters::contraction_visibility(points, ground_truth::pca_normals(points, 18), &unoriented);
+    EXPECT_EQ(unoriented, 0u);
+    EXPECT_GE(ground_truth::outward_share(oriented, truth), 0.99) << name;
+  }
+}
+
+TEST(OpenScans, APlanarCheckerboardComesOutOnOneSide)
+{
+  // A regular grid, its normals alternating +z and -z like a checkerboard.
+  std::vector<Point_3> points;
+  std::vector<Vector_3> normals;
+  for (int x = 0; x < 100; ++x)
+    for (int y = 0; y < 100; ++y)
+    {
+      points.emplace_back(0.01 * x, 0.01 * y, 0.);
+      normals.emplace_back(0., 0., (x + y) % 2 ? 1. : -1.);
+    }
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals);
+  for (const Vector_3& n : oriented)
+    EXPECT_EQ(n, oriented.front());
 }
 
 struct Mesh_case

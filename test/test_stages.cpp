@@ -279,6 +279,74 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
     EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;
 }
 
+namespace {
+
+/// Sides_seen of `points` with its viewcube votes, the contraction left out.
+std::vector<char> open_pieces_of(const std::vector<Point>& points, const std::vector<Vector>& normals,
+                                 std::vector<double>* upper_side_votes = nullptr)
+{
+  const std::vector<std::size_t> component(points.size(), 0);
+  const std::vector<Point> viewpoints = internal::viewcube_viewpoints();
+  internal::Sides_seen sides(points, normals, component, 1, viewpoints);
+  std::vector<int> votes;
+  EXPECT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
+    points, points, viewpoints, 1., 1., [](std::size_t) { return true; }, votes, {}, nullptr,
+    [&](std::size_t view, const std::vector<char>& visible) { sides.add_view(view, visible); }));
+  const std::vector<char> open = sides.open_pieces();
+  if (upper_side_votes)
+  {
+    upper_side_votes->assign(points.size(), 0.);
+    sides.vote_from_upper_side(open, 2., *upper_side_votes);
+  }
+  return open;
+}
+
+} // namespace
+
+TEST(OpenPieces, ASphereIsClosedAndASheetOpenAndVotedFromAbove)
+{
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
+  EXPECT_EQ(open_pieces_of(sphere.points, sphere.true_normals), std::vector<char>{0});
+
+  const shapes::Sample sheet = shapes::wavy_sheet(3000, 0.1, 0., 2);
+  std::vector<Vector> normals;
+  for (std::size_t i = 0; i < sheet.points.size(); ++i)
+    normals.push_back(i % 2 ? sheet.true_normals[i] : -sheet.true_normals[i]);
+  std::vector<double> side;
+  EXPECT_EQ(open_pieces_of(sheet.points, normals, &side), std::vector<char>{1});
+  std::size_t voted = 0, up = 0;
+  for (std::size_t i = 0; i < side.size(); ++i)
+    if (side[i] != 0.)
+    {
+      ++voted;
+      up += (side[i] > 0.) == (i % 2 == 1); // a positive vote keeps the input normal
+    }
+  EXPECT_GT(voted, sheet.points.size() * 9 / 10);
+  EXPECT_GE(up, voted * 99 / 100) << "the views above the sheet vote for its upper side";
+}
+
+TEST(OpenPieces, AnOpenPieceIsTurnedToItsConvexSide)
+{
+  // A cap contracted toward its centre of curvature, oriented toward it: turned.
+  const shapes::Sample cap = shapes::sphere(2000, Point(0, 0, 0), 1., 3, true);
+  std::vector<Point> contracted;
+  std::vector<Vector> inward;
+  for (std::size_t i = 0; i < cap.points.size(); ++i)
+  {
+    contracted.push_back(CGAL::ORIGIN + 0.98 * (cap.points[i] - CGAL::ORIGIN));
+    inward.push_back(-cap.true_normals[i]);
+  }
+  const std::vector<std::size_t> component(cap.points.size(), 0);
+  std::vector<Vector> oriented = inward;
+  internal::turn_to_convex_side(cap.points, contracted, component, {0}, oriented);
+  EXPECT_EQ(oriented, inward) << "a closed piece is left as it is";
+  internal::turn_to_convex_side(cap.points, contracted, component, {1}, oriented);
+  for (std::size_t i = 0; i < oriented.size(); ++i)
+    EXPECT_EQ(oriented[i], cap.true_normals[i]);
+  internal::turn_to_convex_side(cap.points, contracted, component, {1}, oriented);
+  EXPECT_EQ(oriented, cap.true_normals) << "the convex side stays";
+}
+
 TEST(VisibilityVoting, CancelStopsBetweenRounds)
 {
   const shapes::Sample sphere = shapes::sphere(500, Point(0, 0, 0), 0.8, 6);

@@ -19,6 +19,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/hidden_point_removal.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/scanner_votes.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/open_pieces.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
@@ -35,6 +36,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -248,9 +250,18 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const bool check_undecided = visibility.agreement_threshold > 0. && viewpoints.size() >= 2;
   std::vector<std::vector<int> > group_votes;
   const double sample_share = view_share(points.size(), visibility.sample_share);
-  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, hpr_radius_exponent, sample_share,
-                                        views_done_after(0), votes,
-                                        visibility.viewpoint_group, check_undecided ? &group_votes : nullptr))
+  // Without scanner positions, pieces that the viewcube sees from both sides are voted from one side.
+  const bool find_open_pieces = !visibility.viewpoints_are_scanners && visibility.sensors.empty();
+  std::optional<Sides_seen> sides_seen;
+  if (find_open_pieces)
+    sides_seen.emplace(points, input_normals, component, number_of_components, viewpoints);
+  if (!visibility_votes<ConcurrencyTag>(
+        points, contracted, viewpoints, hpr_radius_exponent, sample_share, views_done_after(0), votes,
+        visibility.viewpoint_group, check_undecided ? &group_votes : nullptr,
+        [&](std::size_t view, const std::vector<char>& visible) {
+          if (sides_seen)
+            sides_seen->add_view(view, visible);
+        }))
     return false;
   std::vector<int> facing;
   if (visibility.viewpoints_are_scanners &&
@@ -259,9 +270,12 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return false;
   // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
   const double facing_weight = double(viewpoints.size()) * sample_share;
+  const std::vector<char> open = sides_seen ? sides_seen->open_pieces() : std::vector<char>();
   const auto with_facing = [&](const std::vector<int>& contraction_votes) {
     std::vector<double> side = side_votes(input_normals, points, contracted, contraction_votes);
     add_facing_votes(input_normals, points, facing, visibility.sensors, facing_weight, side);
+    if (!open.empty())
+      sides_seen->vote_from_upper_side(open, facing_weight, side);
     return side;
   };
   const std::vector<double> side = with_facing(votes);
@@ -282,6 +296,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
                     input_normals, side, 1. / sample_share, confidence_weight_scales, scale_done,
                     [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
     return false;
+  if (!open.empty())
+    turn_to_convex_side(points, contracted, component, open, oriented);
 
   // Optional: pieces on which the two viewpoint groups disagree are propagated.
   if (check_undecided && group_votes.size() == 2)
@@ -383,6 +399,11 @@ inline void check_parameter(bool valid, const char* message)
    which votes a confidence c_i per point; the normals are flipped by the
    votes and the contraction vectors, then smoothed twice with the Laplacian,
    weighted by c_i^2 and by the majority orientation of each connected piece.
+   Given `viewpoints` (scanner positions) or a `viewpoint_map`, the points also
+   vote for the side of their normal that faces their scanners. Without them,
+   a piece that the viewcube sees from both sides (an open sheet: a one-sided
+   scan, a terrain) is voted by the viewpoints on the upper side of its mean
+   plane only, then turned to its convex side if it has one.
    A set of more than `maximum_number_of_solved_points` distinct points is
    solved on a subset of that size, chosen by the points' coordinates (not
    their order), and every other point takes the sign its nearest solved

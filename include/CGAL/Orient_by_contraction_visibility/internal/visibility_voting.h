@@ -145,12 +145,15 @@ bool views_in_rounds(std::size_t number_of_views, const Mark& mark, const Count&
 /// With `group_votes`, `group_votes[g]` also receives the votes of the
 /// viewpoints v with `group_of_viewpoint[v] == g` alone (undecided_pieces.h);
 /// it is left empty unless `group_of_viewpoint` has one entry per viewpoint.
+/// `each_view(view, visible)`, when given, also sees each view's marks of P
+/// then S, in view order on the calling thread (open_pieces.h).
 template <typename ConcurrencyTag>
 bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>& contracted,
                       const std::vector<Point>& viewpoints, double radius_exponent, double sample_share,
                       const std::function<bool(std::size_t)>& views_done, std::vector<int>& votes,
                       const std::vector<std::size_t>& group_of_viewpoint = std::vector<std::size_t>(),
-                      std::vector<std::vector<int> >* group_votes = nullptr)
+                      std::vector<std::vector<int> >* group_votes = nullptr,
+                      const std::function<void(std::size_t, const std::vector<char>&)>& each_view = nullptr)
 {
   const std::size_t n = points.size();
   votes.assign(n, 0);
@@ -184,6 +187,8 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
       if (group_votes)
         (*group_votes)[group_of_viewpoint[view]][i] += vote;
     }
+    if (each_view)
+      each_view(view, visible);
   };
   if (!views_in_rounds<ConcurrencyTag>(viewpoints.size(), mark, count, views_done))
     return false;

@@ -1,0 +1,176 @@
+// After step 5, with the default viewpoints: pieces seen from both sides.
+//
+// A closed surface is seen by each viewpoint from outside only: the views
+// that see a point lie in front of its tangent plane. An open sheet (a
+// one-sided scan, a terrain, a facade) is seen by the viewcube from both
+// sides, and the paper's votes of each side say "my side is the outside";
+// the smoothing then follows whichever side voted where, and the piece comes
+// out in patches. On such a piece the votes are replaced by facing votes
+// (scanner_votes.h) of the viewpoints on one side of its mean plane, the
+// upper side (+z first, as mst_orient_normals() turns its seed up), which
+// orient it consistently; after the smoothing it is turned to its convex
+// side where it has one, since the contraction moves a surface toward its
+// concave side and the outside of a scanned object is convex.
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_OPEN_PIECES_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_OPEN_PIECES_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// A piece is open when more than this share of the views that see its
+/// points (each point counting its smaller side) see them from behind. On
+/// 66 CGAL meshes x 3 noise levels, 30K points, no closed piece exceeded
+/// 0.11; open sheets and one-sided scans reach 0.17-0.38 (doc/tuning.md,
+/// "Pieces seen from both sides").
+constexpr double open_piece_two_sided_share = 0.15;
+
+/// Views closer than this cosine to a point's tangent plane see it at a
+/// grazing angle and tell neither side.
+constexpr double grazing_cosine = 0.2;
+
+/// An open piece whose contraction moves it more than this share (of the
+/// moves along its normals) toward the side it faces is turned around.
+constexpr double concave_share = 0.1;
+
+/// Counts, while the views are voted, from which side the views see each
+/// point, and the facing votes of the views on the upper side of each piece.
+class Sides_seen
+{
+public:
+  Sides_seen(const std::vector<Point>& points, const std::vector<Vector>& normals,
+             const std::vector<std::size_t>& component, std::size_t number_of_components,
+             const std::vector<Point>& viewpoints)
+    : m_points(points), m_normals(normals), m_component(component), m_viewpoints(viewpoints),
+      m_front(points.size(), 0), m_back(points.size(), 0), m_upper_facing(points.size(), 0)
+  {
+    mean_planes(number_of_components);
+  }
+
+  /// One view's visibility of P then S (as visibility_votes() marks it): a
+  /// point is seen when p_i or s_i is.
+  void add_view(std::size_t view, const std::vector<char>& visible)
+  {
+    const std::size_t n = m_points.size();
+    const Point& viewpoint = m_viewpoints[view];
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (!visible[i] && !visible[n + i])
+        continue;
+      const Vector to_view = viewpoint - m_points[i];
+      const double length = std::sqrt(to_view.squared_length());
+      const double cosine = length > 0. ? m_normals[i] * to_view / length : 0.;
+      if (cosine > grazing_cosine)
+        ++m_front[i];
+      else if (cosine < -grazing_cosine)
+        ++m_back[i];
+      const std::size_t c = m_component[i];
+      if (m_plane_normal[c] * (viewpoint - m_centroid[c]) > 0.)
+        m_upper_facing[i] += cosine > 0. ? 1 : (cosine < 0. ? -1 : 0);
+    }
+  }
+
+  /// The pieces seen from both sides.
+  std::vector<char> open_pieces() const
+  {
+    const std::size_t number_of_components = m_centroid.size();
+    std::vector<double> behind(number_of_components, 0.), seen(number_of_components, 0.);
+    for (std::size_t i = 0; i < m_points.size(); ++i)
+    {
+      behind[m_component[i]] += double((std::min)(m_front[i], m_back[i]));
+      seen[m_component[i]] += double(m_front[i] + m_back[i]);
+    }
+    std::vector<char> open(number_of_components, 0);
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      open[c] = behind[c] > open_piece_two_sided_share * seen[c];
+    return open;
+  }
+
+  /// On the points of open pieces, `weight` times the facing votes of the
+  /// views on the piece's upper side replace the side votes.
+  void vote_from_upper_side(const std::vector<char>& open, double weight, std::vector<double>& side) const
+  {
+    for (std::size_t i = 0; i < side.size(); ++i)
+      if (open[m_component[i]])
+        side[i] = weight * double(m_upper_facing[i]);
+  }
+
+private:
+  /// Centroid and normal of the least-squares plane of each piece, the normal
+  /// turned to +z (then +y, then +x on a tie).
+  void mean_planes(std::size_t number_of_components)
+  {
+    std::vector<Eigen::Vector3d> sum(number_of_components, Eigen::Vector3d::Zero());
+    std::vector<double> count(number_of_components, 0.);
+    for (std::size_t i = 0; i < m_points.size(); ++i)
+    {
+      sum[m_component[i]] += Eigen::Vector3d(m_points[i].x(), m_points[i].y(), m_points[i].z());
+      count[m_component[i]] += 1.;
+    }
+    std::vector<Eigen::Matrix3d> covariance(number_of_components, Eigen::Matrix3d::Zero());
+    for (std::size_t i = 0; i < m_points.size(); ++i)
+    {
+      const std::size_t c = m_component[i];
+      const Eigen::Vector3d d = Eigen::Vector3d(m_points[i].x(), m_points[i].y(), m_points[i].z()) - sum[c] / count[c];
+      covariance[c] += d * d.transpose();
+    }
+    for (std::size_t c = 0; c < number_of_components; ++c)
+    {
+      const Eigen::Vector3d centroid = count[c] > 0. ? Eigen::Vector3d(sum[c] / count[c]) : Eigen::Vector3d::Zero();
+      m_centroid.emplace_back(centroid.x(), centroid.y(), centroid.z());
+      Eigen::Vector3d normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance[c]).eigenvectors().col(0);
+      for (int axis = 2; axis >= 0; --axis)
+        if (normal[axis] != 0.)
+        {
+          if (normal[axis] < 0.)
+            normal = -normal;
+          break;
+        }
+      m_plane_normal.emplace_back(normal.x(), normal.y(), normal.z());
+    }
+  }
+
+  const std::vector<Point>& m_points;
+  const std::vector<Vector>& m_normals;
+  const std::vector<std::size_t>& m_component;
+  const std::vector<Point>& m_viewpoints;
+  std::vector<int> m_front, m_back, m_upper_facing;
+  std::vector<Point> m_centroid;
+  std::vector<Vector> m_plane_normal;
+};
+
+/// Turns each open piece of `oriented` whose contraction moves it, by more
+/// than `concave_share` of its moves along the normals, toward the side its
+/// normals face (its concave side) around.
+inline void turn_to_convex_side(const std::vector<Point>& points, const std::vector<Point>& contracted,
+                                const std::vector<std::size_t>& component, const std::vector<char>& open,
+                                std::vector<Vector>& oriented)
+{
+  std::vector<double> outward(open.size(), 0.), moved(open.size(), 0.);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const double along = (points[i] - contracted[i]) * oriented[i];
+    outward[component[i]] += along;
+    moved[component[i]] += std::abs(along);
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const std::size_t c = component[i];
+    if (open[c] && outward[c] < -concave_share * moved[c])
+      oriented[i] = -oriented[i];
+  }
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif

@@ -123,6 +123,16 @@ struct Log
   }
 };
 
+/// Refuses a target that is INPUT, by the same or another path: writing it would lose the input.
+void check_not_input(const std::string& target, const std::string& what, const std::string& input)
+{
+  struct stat target_status, input_status;
+  const bool same_file = ::stat(target.c_str(), &target_status) == 0 && ::stat(input.c_str(), &input_status) == 0 &&
+                         target_status.st_dev == input_status.st_dev && target_status.st_ino == input_status.st_ino;
+  if(target == input || same_file)
+    throw op::Error(what + " '" + target + "' is INPUT; nothing was written");
+}
+
 std::vector<Point> read_viewpoints(const std::string& path)
 {
   struct stat st;
@@ -302,6 +312,11 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
 
   // Everything that can be checked before the work: targets can be created,
   // the input can be opened, the viewpoints file parses.
+  check_not_input(o.output, "OUTPUT", o.input);
+  if(!o.reconstruct.empty())
+    check_not_input(o.reconstruct, "MESH", o.input);
+  if(!o.render.empty())
+    check_not_input(o.render, "PICTURE", o.input);
   op::Staged_files staged;
   const std::string output_ext = op::internal::lower_extension(o.output);
   const std::string output_temp = staged.add(o.output, "OUTPUT");
@@ -386,7 +401,8 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
       voted += std::get<3>(work[i]) != 0 ? 1 : 0;
     orient_text = "contraction-visibility, " + std::to_string(o.neighbors) + " neighbours, " +
                   (scanners.empty() ? std::to_string(o.viewpoint_count) + " viewpoints"
-                                    : std::to_string(scanners.size()) + " scanner positions");
+                                    : std::to_string(scanners.size()) +
+                                        (scanners.size() == 1 ? " scanner position" : " scanner positions"));
     if(!o.quiet && oriented > 0)
       orient_text += " (" + std::to_string(voted) + " points got a non-zero vote)";
   }

@@ -38,6 +38,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_normals_input_without_normals error_normals_unknown error_method_unknown error_mst_option_with_cv
     error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
     error_mesh_extension error_picture_extension error_confidence_xyz error_confidence_mst error_same_target
+    error_output_is_input error_output_is_input_by_another_path error_mesh_is_input
     error_too_few_points_for_jet error_too_few_points_to_reconstruct error_points_all_equal
     error_points_on_a_line error_coplanar_reconstruct)
 
@@ -474,6 +475,19 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "confidence_mst")
     set(args "${IN}" ${targets} --method mst --confidence)
     set(expect "--confidence needs --method contraction-visibility")
+  elseif(name STREQUAL "output_is_input")
+    # OUTPUT holds the sentinel, which the checks below find untouched.
+    set(args "${OUT}" -o "${OUT}")
+    set(expect "OUTPUT '${OUT}' is INPUT")
+  elseif(name STREQUAL "output_is_input_by_another_path")
+    get_filename_component(out_dir "${OUT}" DIRECTORY)
+    get_filename_component(out_name "${OUT}" NAME)
+    set(args "${out_dir}/./${out_name}" -o "${OUT}")
+    set(expect "is INPUT")
+  elseif(name STREQUAL "mesh_is_input")
+    sphere(points.ply 1500)
+    set(args "${WORK}/points.ply" -o "${OUT}" --reconstruct "${WORK}/points.ply")
+    set(expect "MESH '${WORK}/points.ply' is INPUT")
   elseif(name STREQUAL "same_target")
     set(args "${IN}" -o "${OUT}" --reconstruct "${OUT}" --render "${PIC}")
     set(expect "is also the OUTPUT")

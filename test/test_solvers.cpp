@@ -84,6 +84,11 @@ struct Counting_solver
     ++solves;
     return solver.solve(d, b, x, start);
   }
+  bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
+  {
+    ++solves;
+    return solver.solve_with_fixed(fixed, b, x);
+  }
 };
 
 } // namespace
@@ -101,6 +106,38 @@ TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)
   const std::vector<Vector> by_iterations = corrected_cap(conjugate_gradients, s);
   EXPECT_EQ(outward(by_factorisation, s.sphere), s.sphere.points.size());
   EXPECT_EQ(outward(by_iterations, s.sphere), s.sphere.points.size());
+}
+
+TEST(ScreenedSolver, AFixedMajorityCorrectsTheCapAlikeWithBothSolvers)
+{
+  const Capped_sphere s = capped_sphere(4000, 11);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
+  internal::Screened_laplacian_solver<Iterative_traits> conjugate_gradients(laplacian, iterative(1e-8));
+  std::vector<char> fixed;
+  for (const Point& p : s.sphere.points)
+    fixed.push_back(p.z() <= 0.6);
+  const Eigen::MatrixX3d b = internal::to_rows(s.normals);
+  Eigen::MatrixX3d by_factorisation, by_iterations;
+  ASSERT_TRUE(direct.solve_with_fixed(fixed, b, by_factorisation));
+  ASSERT_TRUE(conjugate_gradients.solve_with_fixed(fixed, b, by_iterations));
+  double largest_difference = 0.;
+  for (Eigen::Index i = 0; i < b.rows(); ++i)
+  {
+    if (fixed[std::size_t(i)])
+    {
+      EXPECT_EQ(by_factorisation.row(i), b.row(i)) << i;
+      EXPECT_EQ(by_iterations.row(i), b.row(i)) << i;
+    }
+    largest_difference = (std::max)(largest_difference, (by_factorisation.row(i) - by_iterations.row(i)).norm());
+  }
+  EXPECT_LT(largest_difference, 1e-4);
+  const std::vector<Vector> corrected = internal::flip(s.normals, internal::from_rows<Vector>(by_factorisation));
+  EXPECT_EQ(outward(corrected, s.sphere), s.sphere.points.size());
+  // Nothing free: nothing to solve.
+  Eigen::MatrixX3d unchanged;
+  ASSERT_TRUE(direct.solve_with_fixed(std::vector<char>(fixed.size(), 1), b, unchanged));
+  EXPECT_EQ(unchanged, b);
 }
 
 TEST(ScreenedSolver, ConjugateGradientsContractLikeTheFactorisation)

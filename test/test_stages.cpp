@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <set>
@@ -477,18 +478,53 @@ TEST(MajorityRegions, AFlippedCapIsTheMinority)
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     normals.push_back(sphere.points[i].z() > 0.6 ? -sphere.true_normals[i] : sphere.true_normals[i]);
   const std::vector<std::size_t> component(sphere.points.size(), 0);
-  const std::vector<double> confidence = internal::majority_confidences(nb.graph, normals, component, 1, 25.);
+  const std::vector<char> majority = internal::majority_points(nb.graph, normals, component, 1);
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    EXPECT_EQ(confidence[i], sphere.points[i].z() > 0.6 ? 0. : 25.) << i;
-  // The second smoothing then corrects the cap.
+    EXPECT_EQ(majority[i], sphere.points[i].z() > 0.6 ? 0 : 1) << i;
+  // The second smoothing then corrects the cap, keeping the majority as it is.
   internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
   std::vector<Vector> smoothed;
-  ASSERT_TRUE(internal::smooth_normals(solver, normals, confidence, smoothed));
+  ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, smoothed));
   const std::vector<Vector> corrected = internal::flip(normals, smoothed);
   std::size_t right = 0;
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
+  {
     right += corrected[i] * sphere.true_normals[i] > 0.;
+    if (majority[i])
+      EXPECT_EQ(smoothed[i], normals[i]) << i;
+  }
   EXPECT_EQ(right, sphere.points.size());
+}
+
+TEST(MajorityRegions, TheFixedMajorityIsTheLimitOfLargeConfidences)
+{
+  // Eq. 5 with the confidence growing on the majority tends to the solve with the majority fixed.
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 12);
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
+  std::vector<Vector> normals;
+  for (std::size_t i = 0; i < sphere.points.size(); ++i)
+    normals.push_back(sphere.points[i].x() > 0.5 ? -sphere.true_normals[i] : sphere.true_normals[i]);
+  const std::vector<char> majority =
+    internal::majority_points(nb.graph, normals, std::vector<std::size_t>(sphere.points.size(), 0), 1);
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  std::vector<Vector> fixed;
+  ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, fixed));
+  double previous_gap = std::numeric_limits<double>::infinity();
+  for (double confidence : {1e2, 1e4, 1e6})
+  {
+    std::vector<double> weights(normals.size(), 0.);
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      weights[i] = majority[i] ? confidence : 0.;
+    std::vector<Vector> weighted;
+    ASSERT_TRUE(internal::smooth_normals(solver, normals, weights, weighted));
+    double gap = 0.;
+    for (std::size_t i = 0; i < normals.size(); ++i)
+      gap = (std::max)(gap, std::sqrt((weighted[i] - fixed[i]).squared_length()));
+    EXPECT_LT(gap, previous_gap) << confidence;
+    previous_gap = gap;
+  }
+  EXPECT_LT(previous_gap, 1e-6);
 }
 
 TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)

@@ -144,13 +144,8 @@ bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
 {
   const std::vector<Vector> voted = orient_by_side_votes(input_normals, votes);
   const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
-  double largest_vote = 0.;
-  for (double c : votes)
-    largest_vote = (std::max)(largest_vote, std::abs(c));
   // W(c) = alpha c^2 of the vote c * vote_scale the views would have given all together.
   const double vote_weight = vote_scale * vote_scale;
-  const double majority_confidence =
-    largest_vote > 0. ? vote_weight * largest_vote * largest_vote : 1.;
   std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
   std::vector<Vector> previous_smoothed;
   oriented = input_normals;
@@ -174,9 +169,8 @@ bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
     if (s == 0 && first_smoothing)
       first_smoothing(consistent);
     std::vector<Vector> majority_smoothed;
-    if (!smooth_normals(solver, consistent,
-                        majority_confidences(graph, consistent, component, number_of_components, majority_confidence),
-                        majority_smoothed))
+    if (!smooth_from_majority(solver, consistent, majority_points(graph, consistent, component, number_of_components),
+                              majority_smoothed))
       majority_smoothed = consistent;
     const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
     const std::vector<std::size_t> count = disagreements(must_agree, candidate, component, number_of_components);

@@ -62,6 +62,23 @@ bool smooth_normals(Solver& solver, const std::vector<Vector>& target, const std
   return true;
 }
 
+/// Eq. 5 with the majority's confidence taken as infinite: the `majority`
+/// points keep `normals`, the others take the smoothest continuation of them
+/// (minimising ||L N||^2). The paper's confidence, the largest vote, squared
+/// is 10^2 times the diagonal of L^T L or more on sampled meshes (14 views
+/// agreeing: 14^4 against 30-110), so the signs are those of eq. 5, and only
+/// the few other points are solved.
+template <typename Solver>
+bool smooth_from_majority(Solver& solver, const std::vector<Vector>& normals, const std::vector<char>& majority,
+                          std::vector<Vector>& smoothed)
+{
+  Eigen::MatrixX3d x;
+  if (!solver.solve_with_fixed(majority, to_rows(normals), x))
+    return false;
+  smoothed = from_rows<Vector>(x);
+  return true;
+}
+
 } // namespace internal
 } // namespace Orient_by_contraction_visibility
 } // namespace CGAL

@@ -4,7 +4,9 @@
 // (n_i . n_j > 0). In each connected component of the graph, the largest
 // region is the majority and gets the maximum visibility confidence; every
 // other point gets 0. Each component thus has its own majority and its own
-// constraint, so eq. 5 is never singular.
+// constraint, so eq. 5 is never singular. The maximum confidence squared
+// outweighs the Laplacian by orders of magnitude, so the majority is solved
+// as fixed (confidence_smoothing.h).
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_MAJORITY_REGIONS_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_MAJORITY_REGIONS_H
@@ -25,11 +27,10 @@ inline std::vector<std::size_t> orientation_regions(const Neighbor_graph& graph,
                           number_of_regions);
 }
 
-/// C^maj: `majority_confidence` on the largest region of each component (the
-/// first one found on a tie), 0 elsewhere.
-inline std::vector<double> majority_confidences(const Neighbor_graph& graph, const std::vector<Vector>& normals,
-                                                const std::vector<std::size_t>& component,
-                                                std::size_t number_of_components, double majority_confidence)
+/// The majority: the points of the largest region of each component (the
+/// first one found on a tie), where C^maj is the maximum confidence.
+inline std::vector<char> majority_points(const Neighbor_graph& graph, const std::vector<Vector>& normals,
+                                         const std::vector<std::size_t>& component, std::size_t number_of_components)
 {
   std::size_t number_of_regions = 0;
   const std::vector<std::size_t> region = orientation_regions(graph, normals, number_of_regions);
@@ -45,11 +46,10 @@ inline std::vector<double> majority_confidences(const Neighbor_graph& graph, con
     if (best == none || region_size[region[i]] > region_size[best])
       best = region[i];
   }
-  std::vector<double> confidences(region.size(), 0.);
+  std::vector<char> majority(region.size(), 0);
   for (std::size_t i = 0; i < region.size(); ++i)
-    if (region[i] == largest_region[component[i]])
-      confidences[i] = majority_confidence;
-  return confidences;
+    majority[i] = region[i] == largest_region[component[i]];
+  return majority;
 }
 
 } // namespace internal

@@ -122,15 +122,77 @@ public:
     solver.factorize(m_normal_matrix);
     if (solver.info() != Eigen::Success)
       return false;
-    return solve_factorized(solver, rhs, start ? *start : b, x, Is_iterative_solver<Eigen_solver>());
+    return solve_factorized(solver, m_normal_matrix, rhs, start ? *start : b, x, Is_iterative_solver<Eigen_solver>());
+  }
+
+  /// X = B on the points where `fixed` is non-zero; elsewhere X minimises
+  /// ||L X||^2. This is solve() in the limit of d infinite on the fixed
+  /// points and 0 on the others (the majority step, eq. 5, whose weights are
+  /// the largest vote squared or 0), and only the free points' system
+  /// (L^T L)_ff X_f = -(L^T L)_fF B_F is solved, by a solver of the same
+  /// kind: the free points are the few whose region lost the majority.
+  /// Every connected piece of the graph needs a fixed point.
+  bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
+  {
+    const std::size_t n = fixed.size();
+    const std::size_t none = std::size_t(-1);
+    std::vector<std::size_t> free_index(n, none);
+    std::vector<std::size_t> free_points;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!fixed[i])
+      {
+        free_index[i] = free_points.size();
+        free_points.push_back(i);
+      }
+    x = b;
+    if (free_points.empty())
+      return true;
+    std::vector<Eigen::Triplet<double> > entries;
+    Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(Eigen::Index(free_points.size()), 3);
+    for (Eigen::Index column = 0; column < m_normal_matrix.outerSize(); ++column)
+      for (typename Matrix::InnerIterator it(m_normal_matrix, column); it; ++it)
+      {
+        const std::size_t row = free_index[std::size_t(it.row())];
+        if (row == none)
+          continue;
+        const double gram = m_gram_values[std::size_t(&it.valueRef() - m_normal_matrix.valuePtr())];
+        const std::size_t free_column = free_index[std::size_t(column)];
+        if (free_column == none)
+          rhs.row(Eigen::Index(row)) -= gram * b.row(column);
+        else
+          entries.emplace_back(Eigen::Index(row), Eigen::Index(free_column), gram);
+      }
+    Matrix reduced(Eigen::Index(free_points.size()), Eigen::Index(free_points.size()));
+    reduced.setFromTriplets(entries.begin(), entries.end());
+    Eigen_solver solver;
+    copy_stopping_rule(m_traits.solver(), solver, Is_iterative_solver<Eigen_solver>());
+    solver.compute(reduced);
+    if (solver.info() != Eigen::Success)
+      return false;
+    Eigen::MatrixX3d free_b(Eigen::Index(free_points.size()), 3);
+    for (std::size_t t = 0; t < free_points.size(); ++t)
+      free_b.row(Eigen::Index(t)) = b.row(Eigen::Index(free_points[t]));
+    Eigen::MatrixX3d free_x;
+    if (!solve_factorized(solver, reduced, rhs, free_b, free_x, Is_iterative_solver<Eigen_solver>()))
+      return false;
+    for (std::size_t t = 0; t < free_points.size(); ++t)
+      x.row(Eigen::Index(free_points[t])) = free_x.row(Eigen::Index(t));
+    return true;
   }
 
   /// The analysed solver (its factor's size, for a direct one).
   Eigen_solver& analysed_solver() { return m_traits.solver(); }
 
 private:
-  bool solve_factorized(Eigen_solver& solver, const Eigen::MatrixX3d& rhs, const Eigen::MatrixX3d&,
-                        Eigen::MatrixX3d& x, std::false_type)
+  static void copy_stopping_rule(const Eigen_solver&, Eigen_solver&, std::false_type) {}
+  static void copy_stopping_rule(const Eigen_solver& from, Eigen_solver& to, std::true_type)
+  {
+    to.setTolerance(from.tolerance());
+    to.setMaxIterations(from.maxIterations());
+  }
+
+  static bool solve_factorized(Eigen_solver& solver, const Matrix&, const Eigen::MatrixX3d& rhs,
+                               const Eigen::MatrixX3d&, Eigen::MatrixX3d& x, std::false_type)
   {
     x = solver.solve(rhs);
     return solver.info() == Eigen::Success && x.allFinite();
@@ -140,10 +202,10 @@ private:
   // The relative tolerance then applies to what is left to smooth, whatever
   // the scale of D (the majority step's weights are up to 14^4). A result
   // stopped by the iteration limit is kept as it stands: only signs are read.
-  bool solve_factorized(Eigen_solver& solver, const Eigen::MatrixX3d& rhs, const Eigen::MatrixX3d& start,
-                        Eigen::MatrixX3d& x, std::true_type)
+  static bool solve_factorized(Eigen_solver& solver, const Matrix& matrix, const Eigen::MatrixX3d& rhs,
+                               const Eigen::MatrixX3d& start, Eigen::MatrixX3d& x, std::true_type)
   {
-    const Eigen::MatrixX3d correction = solver.solve(Eigen::MatrixX3d(rhs - m_normal_matrix * start));
+    const Eigen::MatrixX3d correction = solver.solve(Eigen::MatrixX3d(rhs - matrix * start));
     x = start + correction;
     return (solver.info() == Eigen::Success || solver.info() == Eigen::NoConvergence) && x.allFinite();
   }
@@ -193,6 +255,11 @@ public:
              const Eigen::MatrixX3d* start = nullptr)
   {
     return m_direct ? m_direct->solve(d, b, x, start) : m_iterative->solve(d, b, x, start);
+  }
+
+  bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
+  {
+    return m_direct ? m_direct->solve_with_fixed(fixed, b, x) : m_iterative->solve_with_fixed(fixed, b, x);
   }
 
 private:

@@ -188,6 +188,13 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(thick.points, thick.true_normals, 10);
   internal::Default_screened_laplacian_solver solver(internal::combinatorial_laplacian(cloud.graph));
   EXPECT_TRUE(solver.is_iterative());
+  // The cloud's edges leave its tangent planes steeply enough to skip the factor's analysis, the surface's not.
+  const double cloud_slope = internal::mean_edge_slope(cloud.graph, thick.points, thick.true_normals);
+  EXPECT_GT(cloud_slope, internal::Default_screened_laplacian_solver::thick_edge_slope);
+  EXPECT_LT(internal::mean_edge_slope(surface.neighborhoods.graph, surface.sphere.points, surface.sphere.true_normals),
+            internal::Default_screened_laplacian_solver::thick_edge_slope);
+  EXPECT_TRUE(
+    internal::Default_screened_laplacian_solver(internal::combinatorial_laplacian(cloud.graph), cloud_slope).is_iterative());
   // Either way the result is the factorisation's up to signs that barely matter.
   internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(cloud.graph),
                                                            Direct_traits());

@@ -51,6 +51,29 @@ struct Neighborhoods
   double mean_extent = 0.;
 };
 
+/// Mean over the graph's edges of |n_i . (x_j - x_i)| / |x_j - x_i|: how far
+/// the edges leave the tangent planes. 50K points sampled on CGAL's meshes,
+/// PCA k = 18 normals: 0.03-0.12 clean, 0.15-0.33 at 0.2 % noise, above 0.23
+/// from 0.5 % noise on.
+inline double mean_edge_slope(const Neighbor_graph& graph, const std::vector<Point>& points,
+                              const std::vector<Vector>& normals)
+{
+  double sum = 0.;
+  std::size_t edges = 0;
+  for (std::size_t i = 0; i < graph.number_of_points(); ++i)
+    for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
+    {
+      const Vector d = points[*j] - points[i];
+      const double length = std::sqrt(d.squared_length());
+      if (length > 0.)
+      {
+        sum += std::abs(normals[i] * d) / length;
+        ++edges;
+      }
+    }
+  return edges > 0 ? sum / double(edges) : 0.;
+}
+
 /// Tangential-direction-favoured distance D_ij of the paper's eq. 3, for unit
 /// normals. The points p_i^r, p_j^s lie a unit away along +-n_i, +-n_j; the
 /// midpoint m_rs of p_i^r p_j^s is (p_i + p_j) / 2 + (+-n_i +-n_j) / 2, so its

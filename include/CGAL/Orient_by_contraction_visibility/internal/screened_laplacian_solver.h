@@ -222,7 +222,10 @@ struct Default_sparse_linear_solver {};
 /// The default: Eigen's SimplicialLDLT while its factor has at most
 /// `maximum_factor_fill` non-zeros per row, else conjugate gradients with an
 /// incomplete Cholesky preconditioner to a relative tolerance of `tolerance`
-/// on the correction (see Screened_laplacian_solver).
+/// on the correction (see Screened_laplacian_solver). A graph whose edges
+/// leave the tangent planes by a mean slope above `thick_edge_slope` (see
+/// mean_edge_slope()) gets conjugate gradients without the factor's analysis:
+/// on the samples measured its factor had over 110 non-zeros per row.
 class Default_screened_laplacian_solver
 {
   typedef CGAL::Eigen_solver_traits<Sized_simplicial_ldlt> Direct;
@@ -232,16 +235,21 @@ class Default_screened_laplacian_solver
 
 public:
   static constexpr double maximum_factor_fill = 80.;
+  static constexpr double thick_edge_slope = 0.2;
   static constexpr double tolerance = 1e-4;
 
-  explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian)
-    : m_direct(new Screened_laplacian_solver<Direct>(laplacian, Direct()))
+  explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.)
   {
-    const double fill = double(m_direct->analysed_solver().factor_nonzeros()) /
-                        double((std::max)(Eigen::Index(1), laplacian.rows()));
-    if (fill > maximum_factor_fill)
+    if (edge_slope <= thick_edge_slope)
     {
-      m_direct.reset();
+      m_direct.reset(new Screened_laplacian_solver<Direct>(laplacian, Direct()));
+      const double fill = double(m_direct->analysed_solver().factor_nonzeros()) /
+                          double((std::max)(Eigen::Index(1), laplacian.rows()));
+      if (fill > maximum_factor_fill)
+        m_direct.reset();
+    }
+    if (!m_direct)
+    {
       Iterative traits;
       traits.solver().setTolerance(tolerance);
       m_iterative.reset(new Screened_laplacian_solver<Iterative>(laplacian, traits));
@@ -267,17 +275,18 @@ private:
   std::unique_ptr<Screened_laplacian_solver<Iterative> > m_iterative;
 };
 
-/// The solver of the screened systems for a `sparse_linear_solver` value.
+/// The solver of the screened systems for a `sparse_linear_solver` value;
+/// the default one also reads the graph's mean edge slope.
 template <typename SolverTraits>
 Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_matrix& laplacian,
-                                                                  const SolverTraits& traits)
+                                                                  const SolverTraits& traits, double)
 {
   return Screened_laplacian_solver<SolverTraits>(laplacian, traits);
 }
 inline Default_screened_laplacian_solver screened_laplacian_solver(const Sparse_matrix& laplacian,
-                                                                   Default_sparse_linear_solver)
+                                                                   Default_sparse_linear_solver, double edge_slope)
 {
-  return Default_screened_laplacian_solver(laplacian);
+  return Default_screened_laplacian_solver(laplacian, edge_slope);
 }
 
 } // namespace internal

@@ -140,6 +140,28 @@ TEST(ScreenedSolver, AFixedMajorityCorrectsTheCapAlikeWithBothSolvers)
   EXPECT_EQ(unchanged, b);
 }
 
+TEST(ScreenedSolver, ColumnsInParallelGiveTheSerialSolveExactly)
+{
+  const Capped_sphere s = capped_sphere(4000, 12);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  internal::Screened_laplacian_solver<Iterative_traits> serial(laplacian, iterative(1e-4));
+  internal::Screened_laplacian_solver<Iterative_traits> parallel(laplacian, iterative(1e-4), true);
+  std::vector<double> weights;
+  for (const Point& p : s.sphere.points)
+    weights.push_back(p.x() > 0. ? 1. : 0.01);
+  std::vector<Vector> by_serial, by_parallel;
+  ASSERT_TRUE(internal::smooth_normals(serial, s.normals, weights, by_serial));
+  ASSERT_TRUE(internal::smooth_normals(parallel, s.normals, weights, by_parallel));
+  ASSERT_EQ(by_serial.size(), by_parallel.size());
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < by_serial.size(); ++i)
+  {
+    EXPECT_EQ(by_serial[i], by_parallel[i]) << i;
+    moved += by_serial[i] != s.normals[i];
+  }
+  EXPECT_GT(moved, 0u) << "the smoothing did something";
+}
+
 TEST(ScreenedSolver, ConjugateGradientsContractLikeTheFactorisation)
 {
   const Capped_sphere s = capped_sphere(4000, 9);

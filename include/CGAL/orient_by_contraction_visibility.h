@@ -218,7 +218,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const std::vector<std::size_t> component = label_components(
     neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
   auto solver = screened_laplacian_solver(combinatorial_laplacian(neighborhoods.graph), solver_traits,
-                                          mean_edge_slope(neighborhoods.graph, points, input_normals));
+                                          mean_edge_slope(neighborhoods.graph, points, input_normals),
+                                          std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
   if (!progress.report(neighborhoods_done))
     return false;
 

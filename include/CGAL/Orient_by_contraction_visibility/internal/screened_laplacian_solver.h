@@ -24,6 +24,7 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <future>
 #include <memory>
 #include <type_traits>
 #include <vector>
@@ -61,6 +62,13 @@ struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::tr
 template <typename EigenSolver>
 struct Is_iterative_solver : std::is_base_of<Eigen::IterativeSolverBase<EigenSolver>, EigenSolver> {};
 
+/// Eigen's ConjugateGradient on the full symmetric matrix (Lower | Upper).
+template <typename EigenSolver>
+struct Is_full_conjugate_gradient : std::false_type {};
+template <typename Matrix, typename Preconditioner>
+struct Is_full_conjugate_gradient<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Preconditioner> >
+  : std::true_type {};
+
 /// Eigen's SimplicialLDLT that also tells, once the pattern is analysed and
 /// before any numeric work, how many non-zeros its factor will have.
 class Sized_simplicial_ldlt : public Eigen::SimplicialLDLT<Sparse_matrix>
@@ -82,8 +90,11 @@ class Screened_laplacian_solver
   typedef typename Eigen_solver::MatrixType Matrix;
 
 public:
-  Screened_laplacian_solver(const Sparse_matrix& laplacian, SolverTraits solver_traits)
-    : m_traits(solver_traits)
+  /// With `columns_in_parallel`, Eigen's ConjugateGradient solves the first
+  /// column of X on this thread and the other two on another.
+  Screened_laplacian_solver(const Sparse_matrix& laplacian, SolverTraits solver_traits,
+                            bool columns_in_parallel = false)
+    : m_traits(solver_traits), m_columns_in_parallel(columns_in_parallel)
   {
     const Eigen::Index n = laplacian.rows();
     Sparse_matrix identity(n, n);
@@ -122,7 +133,8 @@ public:
     solver.factorize(m_normal_matrix);
     if (solver.info() != Eigen::Success)
       return false;
-    return solve_factorized(solver, m_normal_matrix, rhs, start ? *start : b, x, Is_iterative_solver<Eigen_solver>());
+    return solve_factorized(solver, m_normal_matrix, rhs, start ? *start : b, x, m_columns_in_parallel,
+                            Is_iterative_solver<Eigen_solver>());
   }
 
   /// X = B on the points where `fixed` is non-zero; elsewhere X minimises
@@ -173,7 +185,7 @@ public:
     for (std::size_t t = 0; t < free_points.size(); ++t)
       free_b.row(Eigen::Index(t)) = b.row(Eigen::Index(free_points[t]));
     Eigen::MatrixX3d free_x;
-    if (!solve_factorized(solver, reduced, rhs, free_b, free_x, Is_iterative_solver<Eigen_solver>()))
+    if (!solve_factorized(solver, reduced, rhs, free_b, free_x, false, Is_iterative_solver<Eigen_solver>()))
       return false;
     for (std::size_t t = 0; t < free_points.size(); ++t)
       x.row(Eigen::Index(free_points[t])) = free_x.row(Eigen::Index(t));
@@ -192,7 +204,7 @@ private:
   }
 
   static bool solve_factorized(Eigen_solver& solver, const Matrix&, const Eigen::MatrixX3d& rhs,
-                               const Eigen::MatrixX3d&, Eigen::MatrixX3d& x, std::false_type)
+                               const Eigen::MatrixX3d&, Eigen::MatrixX3d& x, bool, std::false_type)
   {
     x = solver.solve(rhs);
     return solver.info() == Eigen::Success && x.allFinite();
@@ -202,15 +214,48 @@ private:
   // The relative tolerance then applies to what is left to smooth, whatever
   // the scale of D (the majority step's weights are up to 14^4). A result
   // stopped by the iteration limit is kept as it stands: only signs are read.
+  // The columns are three independent systems. Eigen's conjugate gradients
+  // only read the preconditioner, so with a ConjugateGradient solver on the full
+  // matrix the columns are solved at once, as its solve() does column by column.
   static bool solve_factorized(Eigen_solver& solver, const Matrix& matrix, const Eigen::MatrixX3d& rhs,
-                               const Eigen::MatrixX3d& start, Eigen::MatrixX3d& x, std::true_type)
+                               const Eigen::MatrixX3d& start, Eigen::MatrixX3d& x, bool columns_in_parallel,
+                               std::true_type)
   {
-    const Eigen::MatrixX3d correction = solver.solve(Eigen::MatrixX3d(rhs - matrix * start));
+    const Eigen::MatrixX3d residual = rhs - matrix * start;
+    Eigen::MatrixX3d correction = Eigen::MatrixX3d::Zero(residual.rows(), 3);
+    bool parallel = false;
+    if constexpr (Is_full_conjugate_gradient<Eigen_solver>::value)
+      if (columns_in_parallel)
+      {
+        // Column c as Eigen's ConjugateGradient::solve() computes it: from 0, on the transposed matrix.
+        const auto solve_column = [&](Eigen::Index c) {
+          Eigen::Index iterations = solver.maxIterations();
+          double error = solver.tolerance();
+          Eigen::VectorXd column = Eigen::VectorXd::Zero(residual.rows());
+          Eigen::internal::conjugate_gradient(Eigen::Transpose<const Matrix>(matrix), residual.col(c), column,
+                                              solver.preconditioner(), iterations, error);
+          correction.col(c) = column;
+        };
+        std::future<void> others = std::async(std::launch::async, [&] {
+          solve_column(1);
+          solve_column(2);
+        });
+        solve_column(0);
+        others.get();
+        parallel = true;
+      }
+    if (!parallel)
+    {
+      correction = solver.solve(residual);
+      if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
+        return false;
+    }
     x = start + correction;
-    return (solver.info() == Eigen::Success || solver.info() == Eigen::NoConvergence) && x.allFinite();
+    return x.allFinite();
   }
 
   SolverTraits m_traits;
+  bool m_columns_in_parallel;
   Matrix m_normal_matrix;
   std::vector<double> m_gram_values;
   std::vector<std::size_t> m_diagonal_position;
@@ -238,7 +283,8 @@ public:
   static constexpr double thick_edge_slope = 0.2;
   static constexpr double tolerance = 1e-4;
 
-  explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.)
+  explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.,
+                                             bool columns_in_parallel = false)
   {
     if (edge_slope <= thick_edge_slope)
     {
@@ -252,7 +298,7 @@ public:
     {
       Iterative traits;
       traits.solver().setTolerance(tolerance);
-      m_iterative.reset(new Screened_laplacian_solver<Iterative>(laplacian, traits));
+      m_iterative.reset(new Screened_laplacian_solver<Iterative>(laplacian, traits, columns_in_parallel));
     }
   }
 
@@ -279,14 +325,16 @@ private:
 /// the default one also reads the graph's mean edge slope.
 template <typename SolverTraits>
 Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_matrix& laplacian,
-                                                                  const SolverTraits& traits, double)
+                                                                  const SolverTraits& traits, double,
+                                                                  bool columns_in_parallel)
 {
-  return Screened_laplacian_solver<SolverTraits>(laplacian, traits);
+  return Screened_laplacian_solver<SolverTraits>(laplacian, traits, columns_in_parallel);
 }
 inline Default_screened_laplacian_solver screened_laplacian_solver(const Sparse_matrix& laplacian,
-                                                                   Default_sparse_linear_solver, double edge_slope)
+                                                                   Default_sparse_linear_solver, double edge_slope,
+                                                                   bool columns_in_parallel)
 {
-  return Default_screened_laplacian_solver(laplacian, edge_slope);
+  return Default_screened_laplacian_solver(laplacian, edge_slope, columns_in_parallel);
 }
 
 } // namespace internal

@@ -53,7 +53,8 @@ struct Contracted_sphere
 
   Voted_points count_voted(const std::vector<int>& votes) const
   {
-    const std::vector<Vector> oriented = internal::orient_by_votes(unoriented, sphere.points, contracted, votes);
+    const std::vector<Vector> oriented =
+      internal::orient_by_side_votes(unoriented, internal::side_votes(unoriented, sphere.points, contracted, votes));
     Voted_points count;
     for (std::size_t i = 0; i < votes.size(); ++i)
       if (votes[i] != 0)

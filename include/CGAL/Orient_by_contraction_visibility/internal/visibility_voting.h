@@ -222,7 +222,7 @@ inline std::vector<double> side_votes(const std::vector<Vector>& normals, const 
   return side;
 }
 
-/// The normals flipped where their side vote is negative.
+/// The normals flipped where their side vote is negative: N_vv for the paper's votes (side_votes()).
 inline std::vector<Vector> orient_by_side_votes(const std::vector<Vector>& normals, const std::vector<double>& side)
 {
   std::vector<Vector> oriented(normals);
@@ -230,13 +230,6 @@ inline std::vector<Vector> orient_by_side_votes(const std::vector<Vector>& norma
     if (side[i] < 0.)
       oriented[i] = -normals[i];
   return oriented;
-}
-
-/// N_vv: n_i flipped where c_i (n_i . v_i) < 0.
-inline std::vector<Vector> orient_by_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
-                                           const std::vector<Point>& contracted, const std::vector<int>& votes)
-{
-  return orient_by_side_votes(normals, side_votes(normals, points, contracted, votes));
 }
 
 } // namespace internal

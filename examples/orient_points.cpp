@@ -35,15 +35,20 @@
 #include "orient_points/render.h"
 #include "orient_points/staged_files.h"
 
+#include <boost/iterator/counting_iterator.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <iterator>
+#include <numeric>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <sys/stat.h>
@@ -121,6 +126,8 @@ struct Log
     if(!quiet)
       lines += "note: " + text + "\n";
   }
+  /// A note that --quiet keeps: data the user would otherwise not know about.
+  void warning(const std::string& text) { lines += "note: " + text + "\n"; }
 };
 
 /// Refuses a target that is INPUT, by the same or another path: writing it would lose the input.
@@ -262,6 +269,82 @@ std::vector<double> splat_radii(const std::vector<op::Vec3>& points)
     radii[i] = 0.8 * std::sqrt(farthest);
   }
   return radii;
+}
+
+/// The connected pieces of the graph linking each point to its k nearest
+/// neighbours: the piece of each entry, named by one of its entries.
+std::vector<std::size_t> neighbour_pieces(const std::vector<Entry>& entries, unsigned k)
+{
+  typedef CGAL::Orient_by_contraction_visibility::internal::Point_index_search Search;
+  std::vector<Point> points;
+  points.reserve(entries.size());
+  for(const Entry& e : entries)
+    points.push_back(std::get<0>(e));
+  const Search::Point_of_index point_of_index = CGAL::make_property_map(std::as_const(points));
+  Search::Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(points.size()),
+                    Search::Tree::Splitter(), Search::Traits(point_of_index));
+  tree.build();
+  // Union-find over the points, with path halving.
+  std::vector<std::size_t> parent(points.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  const auto root = [&parent](std::size_t i) {
+    while(parent[i] != i)
+      i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    Search::Knn_search search(tree, points[i], k + 1, 0, true, Search::Distance(point_of_index));
+    for(const auto& neighbour : search)
+      parent[root(neighbour.first)] = root(i);
+  }
+  std::vector<std::size_t> piece(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+    piece[i] = root(i);
+  return piece;
+}
+
+/// CGAL::mst_orient_normals() alone orients only the part of its neighbour
+/// graph that holds its seed, the highest point. Here each connected piece of
+/// the k-nearest-neighbour graph gets its own calls, on what is left of it
+/// until all of it is oriented (the tree's graph keeps fewer edges than the
+/// pieces'), as users of mst_orient_normals do by hand. Returns the number of
+/// points oriented, which `entries` then begin with, and the number of pieces.
+std::size_t mst_orient_each_piece(std::vector<Entry>& entries, unsigned k, std::size_t& number_of_pieces)
+{
+  const std::vector<std::size_t> piece = neighbour_pieces(entries, k);
+  std::vector<std::vector<Entry>> pieces;
+  std::vector<std::size_t> index_of_piece(entries.size(), std::size_t(-1));
+  for(std::size_t i = 0; i < entries.size(); ++i)
+  {
+    std::size_t& index = index_of_piece[piece[i]];
+    if(index == std::size_t(-1))
+    {
+      index = pieces.size();
+      pieces.emplace_back();
+    }
+    pieces[index].push_back(std::move(entries[i]));
+  }
+  number_of_pieces = pieces.size();
+  std::vector<Entry> oriented, unoriented;
+  oriented.reserve(entries.size());
+  for(std::vector<Entry>& rest : pieces)
+    while(!rest.empty())
+    {
+      const auto first_unoriented =
+        CGAL::mst_orient_normals(rest, k, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
+      if(first_unoriented == rest.begin())
+      {
+        std::move(rest.begin(), rest.end(), std::back_inserter(unoriented));
+        break;
+      }
+      std::move(rest.begin(), first_unoriented, std::back_inserter(oriented));
+      rest.erase(rest.begin(), first_unoriented);
+    }
+  const std::size_t count = oriented.size();
+  std::move(unoriented.begin(), unoriented.end(), std::back_inserter(oriented));
+  entries = std::move(oriented);
+  return count;
 }
 
 /// CGAL::poisson_surface_reconstruction_delaunay() of CGAL 5.5 with its
@@ -412,16 +495,17 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
     const auto usable_end = std::stable_partition(work.begin(), work.end(),
                                                   [](const Entry& e) { return usable_normal(std::get<1>(e)); });
     oriented = std::size_t(usable_end - work.begin());
+    std::size_t pieces = 0;
     if(o.method == op::Method::mst && oriented > 0)
     {
       std::vector<Entry> usable(std::make_move_iterator(work.begin()), std::make_move_iterator(usable_end));
-      const auto first_unoriented = CGAL::mst_orient_normals(
-        usable, (unsigned int)o.mst_neighbors, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
-      oriented = std::size_t(first_unoriented - usable.begin());
+      oriented = mst_orient_each_piece(usable, (unsigned int)o.mst_neighbors, pieces);
       std::move(usable.begin(), usable.end(), work.begin());
     }
-    orient_text = o.method == op::Method::mst ? "mst, " + std::to_string(o.mst_neighbors) + " neighbours"
-                                              : std::string("none (the normals are kept as they are)");
+    orient_text = o.method == op::Method::mst
+                    ? "mst, " + std::to_string(o.mst_neighbors) + " neighbours, " + std::to_string(pieces) +
+                        (pieces == 1 ? " piece" : " pieces (each its own tree)")
+                    : std::string("none (the normals are kept as they are)");
   }
   for(std::size_t i = 0; i < work.size(); ++i)
   {
@@ -439,7 +523,7 @@ int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
               (o.method == op::Method::none ? " kept, " : " oriented, ") + std::to_string(unoriented) +
               " unoriented");
   if(unoriented > 0)
-    log.note(std::to_string(unoriented) + " point" + (unoriented > 1 ? "s" : "") +
+    log.warning(std::to_string(unoriented) + " point" + (unoriented > 1 ? "s" : "") +
              " could not be oriented (non-finite coordinates, zero or non-finite normal): " +
              (o.drop_unoriented ? "left out of OUTPUT (--drop-unoriented)"
                                 : "written in place with the normal 0 0 0 (--drop-unoriented leaves them out)"));

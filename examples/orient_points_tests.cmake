@@ -20,13 +20,13 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # Each input format.
     input_ply input_off input_pwn
     # Normals and methods.
-    normals_pca normals_input normals_input_drop non_finite_points method_mst method_none
+    normals_pca normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
     confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
     # Poisson and picture.
     reconstruct_off reconstruct_ply reconstruct_obj render render_back_facing
     # stderr.
-    summary quiet help
+    summary quiet quiet_keeps_unoriented_note help
     # Errors: exit status 1, one line on stderr, nothing written.
     error_no_arguments error_missing_input error_input_is_folder error_empty_input error_garbage_xyz
     error_garbage_ply error_truncated_ply error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_unknown_option error_missing_output
@@ -194,6 +194,16 @@ elseif(CASE STREQUAL "method_mst")
     message(FATAL_ERROR "stderr does not name the method:\n${err}")
   endif()
 
+elseif(CASE STREQUAL "method_mst_each_piece")
+  # With 3 neighbours the tree's graph falls apart: mst_orient_normals alone orients 6 of the
+  # 1500 points; each piece gets its own tree (any side: the check asks for unit normals only).
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --method mst --mst-neighbors 3
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --min-outward 0)
+  if(NOT err MATCHES "pieces \\(each its own tree\\): 1500 oriented, 0 unoriented")
+    message(FATAL_ERROR "stderr does not report the pieces and every point oriented:\n${err}")
+  endif()
+
 elseif(CASE STREQUAL "method_none")
   # Inward normals kept as they are: the check fails unless all point inwards.
   sphere(sphere.xyz 1500 --normals inward)
@@ -280,6 +290,15 @@ elseif(CASE STREQUAL "quiet")
                   CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
   if(NOT err STREQUAL "" OR NOT out STREQUAL "")
     message(FATAL_ERROR "--quiet printed something:\nstdout: ${out}\nstderr: ${err}")
+  endif()
+
+elseif(CASE STREQUAL "quiet_keeps_unoriented_note")
+  # Points left unoriented are data the user must hear about, even with --quiet: one line.
+  sphere(sphere.xyz 1500 --normals outward --zero-normal-every 100)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --quiet
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+  if(NOT err MATCHES "^note: 15 points could not be oriented [^\n]*\n$" OR NOT out STREQUAL "")
+    message(FATAL_ERROR "--quiet did not print exactly the note on the 15 unoriented points:\nstdout: ${out}\nstderr: ${err}")
   endif()
 
 elseif(CASE STREQUAL "help")

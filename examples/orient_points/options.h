@@ -96,10 +96,11 @@ Output:
                              (default: automatic, a three-quarter view of the
                              widest side)
   --up X,Y,Z                 world direction shown upwards (default 0,1,0)
-  --quiet                    nothing on stderr but an error; otherwise a
-                             progress bar (on a terminal, for stages that
-                             take more than half a second) and, at the end,
-                             one summary line per stage with its time
+  --quiet                    nothing on stderr but an error or the note on
+                             points left unoriented; otherwise a progress
+                             bar (on a terminal, for stages that take more
+                             than half a second) and, at the end, one
+                             summary line per stage with its time
 
 Unoriented normals:
   --normals jet|pca|input    jet fitting (default), PCA, or the normals of
@@ -109,7 +110,8 @@ Unoriented normals:
 Orientation:
   --method NAME              contraction-visibility (default): the paper's
                              method, CGAL::orient_by_contraction_visibility();
-                             mst: CGAL::mst_orient_normals();
+                             mst: CGAL::mst_orient_normals() on each
+                             connected piece of its neighbour graph;
                              none: keep the normals as they are (to render or
                              reconstruct an oriented file)
   contraction-visibility:

@@ -470,16 +470,34 @@ TEST(Smoothing, ComponentsWithoutVotesAreConstrained)
   EXPECT_EQ(internal::visibility_weights(votes, component, 2), (std::vector<double>{0., 9., 1., 1.}));
 }
 
+/// A sphere with its neighbour graph, its normals flipped where `flipped(point)`, and its majority.
+struct Flipped_part
+{
+  shapes::Sample sphere;
+  internal::Neighborhoods nb;
+  std::vector<Vector> normals;
+  std::vector<char> majority;
+};
+
+template <typename Flipped>
+Flipped_part sphere_with_flipped_part(std::size_t n, unsigned seed, const Flipped& flipped)
+{
+  Flipped_part s;
+  s.sphere = shapes::sphere(n, Point(0, 0, 0), 0.8, seed);
+  s.nb = internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
+  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
+    s.normals.push_back(flipped(s.sphere.points[i]) ? -s.sphere.true_normals[i] : s.sphere.true_normals[i]);
+  s.majority = internal::majority_points(s.nb.graph, s.normals, std::vector<std::size_t>(n, 0), 1);
+  return s;
+}
+
 TEST(MajorityRegions, AFlippedCapIsTheMinority)
 {
-  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 8);
-  const internal::Neighborhoods nb =
-    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  std::vector<Vector> normals;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    normals.push_back(sphere.points[i].z() > 0.6 ? -sphere.true_normals[i] : sphere.true_normals[i]);
-  const std::vector<std::size_t> component(sphere.points.size(), 0);
-  const std::vector<char> majority = internal::majority_points(nb.graph, normals, component, 1);
+  const Flipped_part s = sphere_with_flipped_part(4000, 8, [](const Point& p) { return p.z() > 0.6; });
+  const shapes::Sample& sphere = s.sphere;
+  const internal::Neighborhoods& nb = s.nb;
+  const std::vector<Vector>& normals = s.normals;
+  const std::vector<char>& majority = s.majority;
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     EXPECT_EQ(majority[i], sphere.points[i].z() > 0.6 ? 0 : 1) << i;
   // The second smoothing then corrects the cap, keeping the majority as it is.
@@ -500,14 +518,10 @@ TEST(MajorityRegions, AFlippedCapIsTheMinority)
 TEST(MajorityRegions, TheFixedMajorityIsTheLimitOfLargeConfidences)
 {
   // Eq. 5 with the confidence growing on the majority tends to the solve with the majority fixed.
-  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 12);
-  const internal::Neighborhoods nb =
-    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  std::vector<Vector> normals;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    normals.push_back(sphere.points[i].x() > 0.5 ? -sphere.true_normals[i] : sphere.true_normals[i]);
-  const std::vector<char> majority =
-    internal::majority_points(nb.graph, normals, std::vector<std::size_t>(sphere.points.size(), 0), 1);
+  const Flipped_part s = sphere_with_flipped_part(3000, 12, [](const Point& p) { return p.x() > 0.5; });
+  const internal::Neighborhoods& nb = s.nb;
+  const std::vector<Vector>& normals = s.normals;
+  const std::vector<char>& majority = s.majority;
   internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
   std::vector<Vector> fixed;
   ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, fixed));

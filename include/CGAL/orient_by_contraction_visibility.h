@@ -554,13 +554,18 @@ inline void check_parameter(bool valid, const char* message)
                              from `Eigen::IterativeSolverBase`) starts from the target of each
                              system and stops on its own tolerance and iteration limit, relative
                              to the correction of the target; a result stopped by the limit is
-                             used as it stands}
+                             used as it stands. The majority step's smaller system (the points
+                             outside the majority) gets a solver of the same type. Under
+                             `Parallel_tag`, `Eigen::ConjugateGradient` on `Eigen::Lower |
+                             Eigen::Upper` solves the three coordinates on two threads}
        \cgalParamType{`CGAL::Eigen_solver_traits<S>` with `S` an Eigen sparse solver for
                       symmetric positive definite matrices}
        \cgalParamDefault{`Eigen::SimplicialLDLT` while its factor keeps at most 80 non-zeros per
                          row (clean, surface-like neighbourhoods), else
                          `Eigen::ConjugateGradient` with `Eigen::IncompleteCholesky`, tolerance
-                         10^-4: with noise the factor fills in (doc/tuning.md, "Sparse solver")}
+                         10^-4: with noise the factor fills in; a neighbourhood graph whose
+                         edges leave the tangent planes by a mean slope above 0.2 goes to
+                         conjugate gradients at once (doc/tuning.md, "Sparse solver")}
      \cgalParamNEnd
      \cgalParamNBegin{callback}
        \cgalParamDescription{called with the progress in [0,1] on the calling thread; when it

@@ -4,10 +4,11 @@
 //
 //   orient_points INPUT -o OUTPUT [options]        (see --help)
 //
-// Stages: read, normals (jet / PCA / the file's), orient, write, reconstruct,
-// render. Each prints one summary line with its time on stderr. Every file is
-// written to a temporary beside its target and renamed only when all stages
-// have succeeded (staged_files.h).
+// Stages: read, normals (jet / PCA / the file's), orient, write, render,
+// reconstruct. Each prints one summary line with its time on stderr as it
+// ends. Every file is written to a temporary beside its target and renamed
+// when the stage that wrote it has succeeded (staged_files.h): a failed
+// reconstruction keeps OUTPUT.
 //
 // Points whose normal cannot be oriented (non-finite coordinates, zero or
 // non-finite normal) are written in place, in the input's order, with the
@@ -41,6 +42,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <iterator>
 #include <numeric>
 #include <fstream>
@@ -107,27 +109,27 @@ struct Stopwatch
   }
 };
 
-/// Summary lines for stderr (unless --quiet). They are kept until the run has
-/// succeeded: a failed run prints its error line only.
+/// Summary lines on stderr, one per stage as it ends (none with --quiet), and
+/// notes on what the user must know about the data.
 struct Log
 {
+  std::ostream& err;
   bool quiet;
-  std::string lines;
   void stage(const std::string& name, double seconds, const std::string& text)
   {
     if(quiet)
       return;
     std::string padded = name;
     padded.resize(std::max<std::size_t>(padded.size(), 11), ' ');
-    lines += padded + format_seconds(seconds) + "   " + text + "\n";
+    err << padded << format_seconds(seconds) << "   " << text << std::endl;
   }
   void note(const std::string& text)
   {
     if(!quiet)
-      lines += "note: " + text + "\n";
+      err << "note: " << text << std::endl;
   }
   /// A note that --quiet keeps: data the user would otherwise not know about.
-  void warning(const std::string& text) { lines += "note: " + text + "\n"; }
+  void warning(const std::string& text) { err << "note: " << text << std::endl; }
 };
 
 /// Refuses a target that is INPUT, by the same or another path: writing it would lose the input.
@@ -271,15 +273,21 @@ std::vector<double> splat_radii(const std::vector<op::Vec3>& points)
   return radii;
 }
 
+std::vector<Point> positions(const std::vector<Entry>& entries)
+{
+  std::vector<Point> points;
+  points.reserve(entries.size());
+  for(const Entry& e : entries)
+    points.push_back(std::get<0>(e));
+  return points;
+}
+
 /// The connected pieces of the graph linking each point to its k nearest
 /// neighbours: the piece of each entry, named by one of its entries.
 std::vector<std::size_t> neighbour_pieces(const std::vector<Entry>& entries, unsigned k)
 {
   typedef CGAL::Orient_by_contraction_visibility::internal::Point_index_search Search;
-  std::vector<Point> points;
-  points.reserve(entries.size());
-  for(const Entry& e : entries)
-    points.push_back(std::get<0>(e));
+  const std::vector<Point> points = positions(entries);
   const Search::Point_of_index point_of_index = CGAL::make_property_map(std::as_const(points));
   Search::Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(points.size()),
                     Search::Tree::Splitter(), Search::Traits(point_of_index));
@@ -382,260 +390,319 @@ bool poisson_reconstruction(const PointRange& points, PointMap point_map, Normal
   return true;
 }
 
-std::string current_stage = "starting";
-
-int run(const op::Options& o, std::ostream& err, std::ostringstream& chatter)
+/// Fails unless `points` can go to Poisson: at least 10, around a volume
+/// (CGAL's Poisson solver crashes on a flat point set).
+void check_reconstructible(const std::vector<Point>& points, const std::string& which)
 {
-  Log log{o.quiet, std::string()};
-  op::Progress_bar bar(err, !o.quiet);
-  const std::function<bool(double)> progress = [&bar](double x) {
-    bar.update(x);
-    return true;
-  };
+  if(points.size() < 10)
+    throw op::Error("Poisson reconstruction needs at least 10 points, " + which + " has " +
+                    std::to_string(points.size()));
+  if(affine_dimension(points) < 3)
+    throw op::Error(which + " is coplanar: Poisson reconstruction needs points around a volume");
+}
 
-  // Everything that can be checked before the work: targets can be created,
-  // the input can be opened, the viewpoints file parses.
-  check_not_input(o.output, "OUTPUT", o.input);
-  if(!o.reconstruct.empty())
-    check_not_input(o.reconstruct, "MESH", o.input);
-  if(!o.render.empty())
-    check_not_input(o.render, "PICTURE", o.input);
-  op::Staged_files staged;
-  const std::string output_ext = op::internal::lower_extension(o.output);
-  const std::string output_temp = staged.add(o.output, "OUTPUT");
-  const std::string mesh_temp = o.reconstruct.empty() ? std::string() : staged.add(o.reconstruct, "MESH");
-  const std::string picture_temp = o.render.empty() ? std::string() : staged.add(o.render, "PICTURE");
-  check_input_file(o.input);
-  std::vector<Point> scanners;
-  if(o.method == op::Method::contraction_visibility && !o.viewpoints_file.empty())
-    scanners = read_viewpoints(o.viewpoints_file);
+/// One run of the tool. run() calls the stages in order; each prints its
+/// summary line as it ends, and each file is renamed onto its target as soon
+/// as the stage that wrote it has succeeded.
+class Tool_run
+{
+public:
+  /// `stage` names the work in progress, for the error line of a failure.
+  Tool_run(const op::Options& options, std::ostream& err, std::ostringstream& chatter, std::string& stage)
+    : o_(options), chatter_(chatter), stage_(stage), log_{err, options.quiet}, bar_(err, !options.quiet)
+  {}
 
-  // read
-  current_stage = "reading INPUT";
-  Stopwatch watch;
-  op::Input_points input = op::read_input(o.input, chatter);
-  const bool file_has_normals = input.has_normals;
-  if(o.normals == op::Normals::input && !file_has_normals)
-    throw op::Error("INPUT '" + o.input + "' has no normals (--normals input needs them)");
-  const std::size_t n = input.size;
-  // Points with finite coordinates are the work; the others are kept aside.
-  std::vector<Entry> work = std::move(input.finite);
-  std::vector<Entry> non_finite = std::move(input.non_finite);
-  log.stage("read", watch.seconds(),
-            std::to_string(n) + " points " + (file_has_normals ? "with" : "without") + " normals from " + o.input +
-              (non_finite.empty() ? std::string() : ", " + std::to_string(non_finite.size()) +
-                                                      " with non-finite coordinates"));
-
-  // normals
-  current_stage = "estimating normals";
-  watch = Stopwatch();
-  if(o.normals != op::Normals::input)
+  void run()
   {
-    const std::size_t minimum = o.normals == op::Normals::jet ? 6 : 3;
-    if(work.size() < minimum)
-      throw op::Error("INPUT '" + o.input + "' has " + std::to_string(work.size()) + " points with finite "
-                      "coordinates; " + (o.normals == op::Normals::jet ? "jet fitting" : "PCA") + " needs " +
-                      std::to_string(minimum));
-    bar.start("normals");
-    const auto np = CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()).callback(progress);
-    if(o.normals == op::Normals::jet)
-      CGAL::jet_estimate_normals<Concurrency>(work, (unsigned int)o.normal_neighbors, np);
-    else
-      CGAL::pca_estimate_normals<Concurrency>(work, (unsigned int)o.normal_neighbors, np);
-    bar.finish();
-    log.stage("normals", watch.seconds(),
-              std::string(o.normals == op::Normals::jet ? "jet fitting" : "PCA") + ", " +
-                std::to_string(o.normal_neighbors) + " neighbours");
+    check_before_work();
+    read();
+    estimate_normals();
+    orient();
+    write_output();
+    render();
+    reconstruct();
   }
-  else
-    log.stage("normals", watch.seconds(), "the file's");
-  for(Entry& e : work)
-    if(usable_normal(std::get<1>(e)))
-      std::get<1>(e) = unit(std::get<1>(e));
 
-  // orient
-  current_stage = "orienting normals";
-  watch = Stopwatch();
-  std::size_t oriented = 0; // work[0, oriented) are oriented
-  std::string orient_text;
-  if(o.method == op::Method::contraction_visibility)
+  /// The files already written, for the error line of a later failure.
+  const std::string& written() const { return staged_.committed(); }
+
+private:
+  std::function<bool(double)> progress()
   {
-    bar.start("orient");
-    std::vector<int> votes(n, 0);
-    const auto np = CGAL::parameters::number_of_neighbors(o.neighbors)
+    return [this](double x) {
+      bar_.update(x);
+      return true;
+    };
+  }
+
+  /// Everything that can be checked before the work: the targets can be
+  /// created and are not INPUT, the input can be opened, the viewpoints file parses.
+  void check_before_work()
+  {
+    check_not_input(o_.output, "OUTPUT", o_.input);
+    if(!o_.reconstruct.empty())
+      check_not_input(o_.reconstruct, "MESH", o_.input);
+    if(!o_.render.empty())
+      check_not_input(o_.render, "PICTURE", o_.input);
+    output_temp_ = staged_.add(o_.output, "OUTPUT");
+    mesh_temp_ = o_.reconstruct.empty() ? std::string() : staged_.add(o_.reconstruct, "MESH");
+    picture_temp_ = o_.render.empty() ? std::string() : staged_.add(o_.render, "PICTURE");
+    check_input_file(o_.input);
+    if(o_.method == op::Method::contraction_visibility && !o_.viewpoints_file.empty())
+      scanners_ = read_viewpoints(o_.viewpoints_file);
+  }
+
+  void read()
+  {
+    stage_ = "reading INPUT";
+    const Stopwatch watch;
+    op::Input_points input = op::read_input(o_.input, chatter_);
+    file_has_normals_ = input.has_normals;
+    if(o_.normals == op::Normals::input && !file_has_normals_)
+      throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)");
+    size_ = input.size;
+    // Points with finite coordinates are the work; the others are kept aside.
+    work_ = std::move(input.finite);
+    non_finite_ = std::move(input.non_finite);
+    if(!o_.reconstruct.empty())
+      check_reconstructible(positions(work_), "INPUT");
+    log_.stage("read", watch.seconds(),
+               std::to_string(size_) + " points " + (file_has_normals_ ? "with" : "without") + " normals from " +
+                 o_.input +
+                 (non_finite_.empty() ? std::string()
+                                      : ", " + std::to_string(non_finite_.size()) + " with non-finite coordinates"));
+  }
+
+  void estimate_normals()
+  {
+    stage_ = "estimating normals";
+    const Stopwatch watch;
+    if(o_.normals != op::Normals::input)
+    {
+      const std::size_t minimum = o_.normals == op::Normals::jet ? 6 : 3;
+      if(work_.size() < minimum)
+        throw op::Error("INPUT '" + o_.input + "' has " + std::to_string(work_.size()) +
+                        " points with finite coordinates; " +
+                        (o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + " needs " +
+                        std::to_string(minimum));
+      bar_.start("normals");
+      const auto np = CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()).callback(progress());
+      if(o_.normals == op::Normals::jet)
+        CGAL::jet_estimate_normals<Concurrency>(work_, (unsigned int)o_.normal_neighbors, np);
+      else
+        CGAL::pca_estimate_normals<Concurrency>(work_, (unsigned int)o_.normal_neighbors, np);
+      bar_.finish();
+      log_.stage("normals", watch.seconds(),
+                 std::string(o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + ", " +
+                   std::to_string(o_.normal_neighbors) + " neighbours");
+    }
+    else
+      log_.stage("normals", watch.seconds(), "the file's");
+    for(Entry& e : work_)
+      if(usable_normal(std::get<1>(e)))
+        std::get<1>(e) = unit(std::get<1>(e));
+  }
+
+  void orient()
+  {
+    stage_ = "orienting normals";
+    const Stopwatch watch;
+    const std::string text = o_.method == op::Method::contraction_visibility ? orient_by_contraction_visibility()
+                                                                              : orient_otherwise();
+    for(std::size_t i = 0; i < work_.size(); ++i)
+    {
+      if(i < oriented_)
+        std::get<1>(work_[i]) = unit(std::get<1>(work_[i]));
+      else
+      {
+        std::get<1>(work_[i]) = CGAL::NULL_VECTOR;
+        std::get<3>(work_[i]) = 0;
+      }
+    }
+    put_in_input_order();
+    const std::size_t unoriented = size_ - oriented_;
+    log_.stage("orient", watch.seconds(),
+               text + ": " + std::to_string(oriented_) + (o_.method == op::Method::none ? " kept, " : " oriented, ") +
+                 std::to_string(unoriented) + " unoriented");
+    if(unoriented > 0)
+      log_.warning(std::to_string(unoriented) + " point" + (unoriented > 1 ? "s" : "") +
+                   " could not be oriented (non-finite coordinates, zero or non-finite normal): " +
+                   (o_.drop_unoriented ? "left out of OUTPUT (--drop-unoriented)"
+                                       : "written in place with the normal 0 0 0 (--drop-unoriented leaves them out)"));
+  }
+
+  /// Returns the orient stage's description.
+  std::string orient_by_contraction_visibility()
+  {
+    bar_.start("orient");
+    std::vector<int> votes(size_, 0);
+    const auto np = CGAL::parameters::number_of_neighbors(o_.neighbors)
                       .point_map(Point_map())
                       .normal_map(Normal_map())
                       .confidence_map(Vote_map{&votes})
-                      .number_of_viewcube_viewpoints(o.viewpoint_count)
-                      .attraction_weight(o.attraction_weight)
-                      .hpr_radius_exponent(o.hpr_exponent)
-                      .confidence_weight_scales(o.confidence_scales)
-                      .maximum_number_of_solved_points(o.solved_points)
-                      .callback(progress);
-    with_optional_parameters(np, o, scanners, [&](const auto& full_np) {
-      const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work, full_np);
-      oriented = std::size_t(first_unoriented - work.begin());
+                      .number_of_viewcube_viewpoints(o_.viewpoint_count)
+                      .attraction_weight(o_.attraction_weight)
+                      .hpr_radius_exponent(o_.hpr_exponent)
+                      .confidence_weight_scales(o_.confidence_scales)
+                      .maximum_number_of_solved_points(o_.solved_points)
+                      .callback(progress());
+    with_optional_parameters(np, o_, scanners_, [&](const auto& full_np) {
+      const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work_, full_np);
+      oriented_ = std::size_t(first_unoriented - work_.begin());
     });
-    bar.finish();
+    bar_.finish();
     std::size_t voted = 0;
-    for(Entry& e : work)
+    for(Entry& e : work_)
       std::get<3>(e) = votes[std::get<2>(e)];
-    for(std::size_t i = 0; i < oriented; ++i)
-      voted += std::get<3>(work[i]) != 0 ? 1 : 0;
-    orient_text = "contraction-visibility, " + std::to_string(o.neighbors) + " neighbours, " +
-                  (scanners.empty() ? std::to_string(o.viewpoint_count) + " viewpoints"
-                                    : std::to_string(scanners.size()) +
-                                        (scanners.size() == 1 ? " scanner position" : " scanner positions"));
-    if(!o.quiet && oriented > 0)
-      orient_text += " (" + std::to_string(voted) + " points got a non-zero vote)";
+    for(std::size_t i = 0; i < oriented_; ++i)
+      voted += std::get<3>(work_[i]) != 0 ? 1 : 0;
+    std::string text = "contraction-visibility, " + std::to_string(o_.neighbors) + " neighbours, " +
+                       (scanners_.empty() ? std::to_string(o_.viewpoint_count) + " viewpoints"
+                                          : std::to_string(scanners_.size()) +
+                                              (scanners_.size() == 1 ? " scanner position" : " scanner positions"));
+    if(oriented_ > 0)
+      text += " (" + std::to_string(voted) + " points got a non-zero vote)";
+    return text;
   }
-  else
+
+  /// --method mst or none; returns the orient stage's description.
+  std::string orient_otherwise()
   {
     // Only points with a usable normal take part; the rest are unoriented.
-    const auto usable_end = std::stable_partition(work.begin(), work.end(),
+    const auto usable_end = std::stable_partition(work_.begin(), work_.end(),
                                                   [](const Entry& e) { return usable_normal(std::get<1>(e)); });
-    oriented = std::size_t(usable_end - work.begin());
+    oriented_ = std::size_t(usable_end - work_.begin());
+    if(o_.method == op::Method::none)
+      return "none (the normals are kept as they are)";
     std::size_t pieces = 0;
-    if(o.method == op::Method::mst && oriented > 0)
+    if(oriented_ > 0)
     {
-      std::vector<Entry> usable(std::make_move_iterator(work.begin()), std::make_move_iterator(usable_end));
-      oriented = mst_orient_each_piece(usable, (unsigned int)o.mst_neighbors, pieces);
-      std::move(usable.begin(), usable.end(), work.begin());
+      std::vector<Entry> usable(std::make_move_iterator(work_.begin()), std::make_move_iterator(usable_end));
+      oriented_ = mst_orient_each_piece(usable, (unsigned int)o_.mst_neighbors, pieces);
+      std::move(usable.begin(), usable.end(), work_.begin());
     }
-    orient_text = o.method == op::Method::mst
-                    ? "mst, " + std::to_string(o.mst_neighbors) + " neighbours, " + std::to_string(pieces) +
-                        (pieces == 1 ? " piece" : " pieces (each its own tree)")
-                    : std::string("none (the normals are kept as they are)");
-  }
-  for(std::size_t i = 0; i < work.size(); ++i)
-  {
-    if(i < oriented)
-      std::get<1>(work[i]) = unit(std::get<1>(work[i]));
-    else
-    {
-      std::get<1>(work[i]) = CGAL::NULL_VECTOR;
-      std::get<3>(work[i]) = 0;
-    }
-  }
-  const std::size_t unoriented = n - oriented;
-  log.stage("orient", watch.seconds(),
-            orient_text + ": " + std::to_string(oriented) +
-              (o.method == op::Method::none ? " kept, " : " oriented, ") + std::to_string(unoriented) +
-              " unoriented");
-  if(unoriented > 0)
-    log.warning(std::to_string(unoriented) + " point" + (unoriented > 1 ? "s" : "") +
-             " could not be oriented (non-finite coordinates, zero or non-finite normal): " +
-             (o.drop_unoriented ? "left out of OUTPUT (--drop-unoriented)"
-                                : "written in place with the normal 0 0 0 (--drop-unoriented leaves them out)"));
-
-  // The oriented points, for the reconstruction and the picture.
-  std::vector<std::pair<Point, Vector>> oriented_points;
-  if(!o.reconstruct.empty() || !o.render.empty())
-  {
-    oriented_points.reserve(oriented);
-    for(std::size_t i = 0; i < oriented; ++i)
-      oriented_points.emplace_back(std::get<0>(work[i]), std::get<1>(work[i]));
+    return "mst, " + std::to_string(o_.mst_neighbors) + " neighbours, " + std::to_string(pieces) +
+           (pieces == 1 ? " piece" : " pieces (each its own tree)");
   }
 
-  // write, in INPUT's order
-  current_stage = "writing OUTPUT";
-  watch = Stopwatch();
+  /// Puts all of INPUT's points, the non-finite ones included, in points_ in
+  /// INPUT's order; the unoriented ones have the normal 0 0 0.
+  void put_in_input_order()
   {
-    std::vector<Entry> output(n);
-    std::vector<char> keep(n, o.drop_unoriented ? 0 : 1);
-    for(std::size_t i = 0; i < work.size(); ++i)
-    {
-      const std::size_t index = std::get<2>(work[i]);
-      if(i < oriented)
-        keep[index] = 1;
-      output[index] = std::move(work[i]);
-    }
-    std::vector<Entry>().swap(work);
-    for(Entry& e : non_finite)
-      output[std::get<2>(e)] = std::move(e);
-    if(o.drop_unoriented)
-    {
-      std::size_t j = 0;
-      for(std::size_t i = 0; i < n; ++i)
-        if(keep[i])
-          output[j++] = std::move(output[i]);
-      output.resize(j);
-    }
-    write_points(output_temp, output_ext, output, o.ascii, o.confidence);
-    log.stage("write", watch.seconds(),
-              o.output + ": " +
-                (output_ext == "ply" ? std::string(o.ascii ? "ASCII" : "binary") + " PLY" : std::string("text")) +
-                ", " + std::to_string(output.size()) + " points with normals" +
-                (o.confidence ? " and confidence" : ""));
+    points_.resize(size_);
+    for(Entry& e : work_)
+      points_[std::get<2>(e)] = std::move(e);
+    for(Entry& e : non_finite_)
+      points_[std::get<2>(e)] = std::move(e);
+    std::vector<Entry>().swap(work_);
+    std::vector<Entry>().swap(non_finite_);
   }
 
-  // reconstruct
-  if(!o.reconstruct.empty())
+  void write_output()
   {
-    current_stage = "reconstructing the surface";
-    watch = Stopwatch();
-    if(oriented_points.size() < 10)
-      throw op::Error("too few oriented points (" + std::to_string(oriented_points.size()) + ") to reconstruct");
-    {
-      std::vector<Point> positions;
-      positions.reserve(oriented_points.size());
-      for(const auto& pn : oriented_points)
-        positions.push_back(pn.first);
-      if(affine_dimension(positions) < 3) // CGAL's Poisson solver crashes on a flat point set
-        throw op::Error("the oriented points are coplanar: Poisson reconstruction needs points around a volume");
-    }
-    const double spacing = CGAL::compute_average_spacing<Concurrency>(
-      oriented_points, 6, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Point, Vector>>()));
-    CGAL::Surface_mesh<Point> mesh;
-    chatter.str("");
-    typedef std::pair<Point, Vector> Pwn;
-    if(!poisson_reconstruction(oriented_points, CGAL::First_of_pair_property_map<Pwn>(),
-                               CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing) ||
-       mesh.number_of_faces() == 0)
-    {
-      const std::string why = first_line(chatter.str());
-      throw op::Error("Poisson reconstruction failed" + (why.empty() ? std::string() : ": " + why));
-    }
-    write_mesh(mesh_temp, op::internal::lower_extension(o.reconstruct), mesh, o.ascii);
-    log.stage("reconstruct", watch.seconds(),
-              o.reconstruct + ": Poisson, " + std::to_string(mesh.number_of_vertices()) + " vertices, " +
-                std::to_string(mesh.number_of_faces()) + " faces (average spacing " +
-                std::to_string(spacing) + ")");
+    stage_ = "writing OUTPUT";
+    const Stopwatch watch;
+    std::vector<Entry> oriented_only;
+    if(o_.drop_unoriented)
+      std::copy_if(points_.begin(), points_.end(), std::back_inserter(oriented_only),
+                   [](const Entry& e) { return std::get<1>(e) != CGAL::NULL_VECTOR; });
+    const std::vector<Entry>& output = o_.drop_unoriented ? oriented_only : points_;
+    const std::string extension = op::internal::lower_extension(o_.output);
+    write_points(output_temp_, extension, output, o_.ascii, o_.confidence);
+    staged_.commit(o_.output);
+    log_.stage("write", watch.seconds(),
+               o_.output + ": " +
+                 (extension == "ply" ? std::string(o_.ascii ? "ASCII" : "binary") + " PLY" : std::string("text")) +
+                 ", " + std::to_string(output.size()) + " points with normals" +
+                 (o_.confidence ? " and confidence" : ""));
   }
 
-  // render
-  if(!o.render.empty())
+  void render()
   {
-    current_stage = "rendering";
-    watch = Stopwatch();
+    if(o_.render.empty())
+      return;
+    stage_ = "rendering";
+    const Stopwatch watch;
     std::vector<op::Vec3> positions, normals;
-    positions.reserve(oriented_points.size());
-    normals.reserve(oriented_points.size());
-    for(const auto& pn : oriented_points)
+    positions.reserve(oriented_);
+    normals.reserve(oriented_);
+    for(const auto& [p, n] : oriented_points())
     {
-      positions.push_back({{pn.first.x(), pn.first.y(), pn.first.z()}});
-      normals.push_back({{pn.second.x(), pn.second.y(), pn.second.z()}});
+      positions.push_back({{p.x(), p.y(), p.z()}});
+      normals.push_back({{n.x(), n.y(), n.z()}});
     }
     op::Render_settings settings;
-    settings.width = o.width;
-    settings.height = o.height;
-    settings.view = o.view;
-    settings.up = o.up;
-    const op::Render_result r =
-      op::render_points(positions, normals, splat_radii(positions), settings, picture_temp);
+    settings.width = o_.width;
+    settings.height = o_.height;
+    settings.view = o_.view;
+    settings.up = o_.up;
+    const op::Render_result r = op::render_points(positions, normals, splat_radii(positions), settings, picture_temp_);
+    staged_.commit(o_.render);
     char text[256];
     const std::size_t covered = r.front_pixels + r.back_pixels;
     std::snprintf(text, sizeof(text), "%dx%d, view %.3g,%.3g,%.3g, %.1f %% of the covered pixels back-facing",
-                  o.width, o.height, r.view[0], r.view[1], r.view[2],
+                  o_.width, o_.height, r.view[0], r.view[1], r.view[2],
                   covered ? 100. * double(r.back_pixels) / double(covered) : 0.);
-    log.stage("render", watch.seconds(), o.render + ": " + text);
+    log_.stage("render", watch.seconds(), o_.render + ": " + text);
   }
 
-  current_stage = "renaming the files";
-  staged.commit();
-  err << log.lines << std::flush;
-  return 0;
-}
+  void reconstruct()
+  {
+    if(o_.reconstruct.empty())
+      return;
+    stage_ = "reconstructing the surface";
+    const Stopwatch watch;
+    typedef std::pair<Point, Vector> Pwn;
+    const std::vector<Pwn> oriented = oriented_points();
+    std::vector<Point> oriented_positions;
+    oriented_positions.reserve(oriented.size());
+    for(const Pwn& pn : oriented)
+      oriented_positions.push_back(pn.first);
+    check_reconstructible(oriented_positions, "the set of oriented points");
+    const double spacing = CGAL::compute_average_spacing<Concurrency>(
+      oriented, 6, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>()));
+    CGAL::Surface_mesh<Point> mesh;
+    chatter_.str("");
+    if(!poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
+                               CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing) ||
+       mesh.number_of_faces() == 0)
+    {
+      const std::string why = first_line(chatter_.str());
+      throw op::Error("Poisson reconstruction failed" + (why.empty() ? std::string() : ": " + why));
+    }
+    write_mesh(mesh_temp_, op::internal::lower_extension(o_.reconstruct), mesh, o_.ascii);
+    staged_.commit(o_.reconstruct);
+    log_.stage("reconstruct", watch.seconds(),
+               o_.reconstruct + ": Poisson, " + std::to_string(mesh.number_of_vertices()) + " vertices, " +
+                 std::to_string(mesh.number_of_faces()) + " faces (average spacing " + std::to_string(spacing) + ")");
+  }
+
+  /// The oriented points with their normals, in INPUT's order.
+  std::vector<std::pair<Point, Vector>> oriented_points() const
+  {
+    std::vector<std::pair<Point, Vector>> oriented;
+    oriented.reserve(oriented_);
+    for(const Entry& e : points_)
+      if(std::get<1>(e) != CGAL::NULL_VECTOR)
+        oriented.emplace_back(std::get<0>(e), std::get<1>(e));
+    return oriented;
+  }
+
+  const op::Options& o_;
+  std::ostringstream& chatter_; // where CGAL's messages go
+  std::string& stage_;
+  Log log_;
+  op::Progress_bar bar_;
+  op::Staged_files staged_;
+  std::string output_temp_, mesh_temp_, picture_temp_;
+  std::vector<Point> scanners_; // --viewpoints-file
+  std::size_t size_ = 0;        // INPUT's points
+  bool file_has_normals_ = false;
+  std::vector<Entry> work_;       // until orient()'s end: the points with finite coordinates
+  std::vector<Entry> non_finite_; // and the others
+  std::vector<Entry> points_;     // from orient()'s end: all of INPUT, in its order
+  std::size_t oriented_ = 0;      // how many are oriented (a non-zero normal)
+};
 
 /// Sends std::cerr and std::clog (where CGAL reports) to a buffer while alive.
 struct Capture_cgal_messages
@@ -659,6 +726,12 @@ int main(int argc, char** argv)
 {
   std::ostream err(std::cerr.rdbuf());
   Capture_cgal_messages capture;
+  std::string stage = "starting", written;
+  const auto fail = [&](const std::string& what) {
+    err << "orient_points: error" << what << (written.empty() ? std::string() : " (" + written + " written)")
+        << std::endl;
+    return 1;
+  };
   try
   {
     const op::Options options = op::parse_options(argc, argv);
@@ -667,26 +740,35 @@ int main(int argc, char** argv)
       std::cout << op::help_text();
       return 0;
     }
-    return run(options, err, capture.buffer);
+    Tool_run run(options, err, capture.buffer, stage);
+    try
+    {
+      run.run();
+    }
+    catch(...)
+    {
+      written = run.written();
+      throw;
+    }
+    return 0;
   }
   catch(const op::Error& e)
   {
-    err << "orient_points: error: " << one_line(e.what()) << std::endl;
+    return fail(": " + one_line(e.what()));
   }
   catch(const CGAL::Failure_exception& e)
   {
-    err << "orient_points: error while " << current_stage << ": CGAL "
-        << (e.expression().empty() ? std::string() : "check '" + e.expression() + "' failed")
-        << (e.message().empty() ? std::string() : " (" + one_line(e.message()) + ")") << " in " << e.filename()
-        << ":" << e.line_number() << std::endl;
+    return fail(" while " + stage + ": CGAL " +
+                (e.expression().empty() ? std::string() : "check '" + e.expression() + "' failed") +
+                (e.message().empty() ? std::string() : " (" + one_line(e.message()) + ")") + " in " + e.filename() +
+                ":" + std::to_string(e.line_number()));
   }
   catch(const std::bad_alloc&)
   {
-    err << "orient_points: error while " << current_stage << ": out of memory" << std::endl;
+    return fail(" while " + stage + ": out of memory");
   }
   catch(const std::exception& e)
   {
-    err << "orient_points: error while " << current_stage << ": " << one_line(e.what()) << std::endl;
+    return fail(" while " + stage + ": " + one_line(e.what()));
   }
-  return 1;
 }

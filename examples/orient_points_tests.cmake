@@ -24,10 +24,10 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # The orienter's parameters.
     confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
     # Poisson and picture.
-    reconstruct_off reconstruct_ply reconstruct_obj render render_back_facing
+    reconstruct_off reconstruct_ply reconstruct_obj failed_reconstruction_keeps_output render render_back_facing
     # stderr.
     summary quiet quiet_keeps_unoriented_note help
-    # Errors: exit status 1, one line on stderr, nothing written.
+    # Errors: exit status 1, one error line on stderr (after the lines of the stages that ended), nothing written.
     error_no_arguments error_missing_input error_input_is_folder error_empty_input error_garbage_xyz
     error_garbage_ply error_truncated_ply error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_unknown_option error_missing_output
     error_output_extension error_output_folder_missing error_two_inputs error_missing_value
@@ -254,6 +254,20 @@ elseif(CASE MATCHES "^reconstruct_")
   sphere(sphere.xyz 3000)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --reconstruct "${WORK}/mesh.${ext}"
                   CHECK_ARGS mesh "${WORK}/mesh.${ext}" --min-faces 200)
+  expect_no_temporaries()
+
+elseif(CASE STREQUAL "failed_reconstruction_keeps_output")
+  # Half the normals are 0 0 0: 8 oriented points are too few for Poisson. That is found after OUTPUT
+  # was written: OUTPUT and the picture are kept, the error line says so, no MESH is created.
+  sphere(sphere.xyz 16 --normals outward --zero-normal-every 2)
+  run_tool("${WORK}/sphere.xyz" -o "${OUT}" --normals input --method none --render "${PIC}" --reconstruct "${MESH}")
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "(^|\n)write +[0-9.]+ s [^\n]*\nrender +[0-9.]+ s [^\n]*\norient_points: error: Poisson reconstruction needs at least 10 points, the set of oriented points has 8 \\(OUTPUT '[^']*out.ply', PICTURE '[^']*picture.png' written\\)\n$")
+    message(FATAL_ERROR "expected exit status 1, the stage lines and an error line naming the files kept; got ${rc}:\n${err}")
+  endif()
+  run_ok("${CHECK}" points "${WORK}/sphere.xyz" "${OUT}")
+  if(EXISTS "${MESH}" OR NOT EXISTS "${PIC}")
+    message(FATAL_ERROR "MESH created or PICTURE missing")
+  endif()
   expect_no_temporaries()
 
 elseif(CASE STREQUAL "render")
@@ -512,13 +526,13 @@ elseif(CASE MATCHES "^error_")
     set(expect "is also the OUTPUT")
   elseif(name STREQUAL "too_few_points_for_jet")
     file(WRITE "${WORK}/few.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n")
-    set(args "${WORK}/few.xyz" ${targets})
+    set(args "${WORK}/few.xyz" -o "${OUT}" --render "${PIC}")
     set(expect "jet fitting needs 6")
   elseif(name STREQUAL "too_few_points_to_reconstruct")
-    # Fails after OUTPUT was written to its temporary: that must go too.
+    # Checked as INPUT is read, before any file is written.
     file(WRITE "${WORK}/few.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n1 0 1\n0 1 1\n1 1 0\n")
     set(args "${WORK}/few.xyz" ${targets} --normals pca --normal-neighbors 4)
-    set(expect "too few oriented points")
+    set(expect "needs at least 10 points, INPUT has 8")
   elseif(name STREQUAL "points_all_equal")
     string(REPEAT "1 2 3\n" 100 same)
     file(WRITE "${WORK}/same.xyz" "${same}")
@@ -551,10 +565,15 @@ elseif(CASE MATCHES "^error_")
   if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
     message(FATAL_ERROR "expected a non-zero exit status, got '${rc}'")
   endif()
-  # Exactly one line on stderr, which says what was wrong; nothing on stdout.
-  string(REGEX REPLACE "\n$" "" line "${err}")
+  # One line on stderr says what was wrong, after the summary lines of the stages that ended; nothing on stdout.
+  set(rest "${err}")
+  set(stage_lines "^((read|normals|orient|write|render|reconstruct) +[0-9]+\\.[0-9][0-9] s [^\n]*\n)+")
+  if(rest MATCHES "${stage_lines}")
+    string(REGEX REPLACE "${stage_lines}" "" rest "${rest}")
+  endif()
+  string(REGEX REPLACE "\n$" "" line "${rest}")
   if(line STREQUAL "" OR line MATCHES "\n" OR NOT err MATCHES "\n$")
-    message(FATAL_ERROR "expected exactly one line on stderr, got:\n'${err}'")
+    message(FATAL_ERROR "expected stage lines and one error line on stderr, got:\n'${err}'")
   endif()
   if(NOT line MATCHES "^orient_points: error")
     message(FATAL_ERROR "the line does not start with 'orient_points: error': ${line}")

@@ -99,8 +99,8 @@ Output:
   --quiet                    nothing on stderr but an error or the note on
                              points left unoriented; otherwise a progress
                              bar (on a terminal, for stages that take more
-                             than half a second) and, at the end, one
-                             summary line per stage with its time
+                             than half a second) and one summary line per
+                             stage, with its time, as the stage ends
 
 Unoriented normals:
   --normals jet|pca|input    jet fitting (default), PCA, or the normals of
@@ -141,8 +141,11 @@ Orientation:
 
   -h, --help                 this text
 
-On failure: exit status 1, one line on stderr, and no OUTPUT, MESH or
-PICTURE file created or overwritten.
+On failure: exit status 1 and one error line on stderr. A file is written
+(to a temporary renamed onto it) only when its stage succeeds, in the order
+OUTPUT, PICTURE, MESH: a failed reconstruction keeps OUTPUT and PICTURE, and
+the error line names the files written; any earlier failure creates or
+overwrites none.
 )";
   auto fill = [&text](const std::string& key, const std::string& value) {
     const std::size_t at = text.find(key);

@@ -1,10 +1,11 @@
 // All-or-nothing output files for the orient_points example.
 //
 // Every file the program writes (OUTPUT, MESH, PICTURE) is first written to a
-// temporary file beside its target. Only when every stage has succeeded are
-// the temporaries renamed onto their targets (std::rename, atomic on POSIX
-// within one folder); on any failure, or on SIGINT/SIGTERM/SIGHUP, they are
-// removed, so a failed run never creates nor overwrites a target.
+// temporary file beside its target, and renamed onto its target (std::rename,
+// atomic on POSIX within one folder) once the stage that wrote it has
+// succeeded. On any failure, or on SIGINT/SIGTERM/SIGHUP, the temporaries not
+// yet renamed are removed, so no target is ever half written and a run that
+// fails before a stage's end leaves that stage's target untouched.
 
 #ifndef ORIENT_POINTS_STAGED_FILES_H
 #define ORIENT_POINTS_STAGED_FILES_H
@@ -89,18 +90,23 @@ public:
     return temp;
   }
 
-  /// Renames every temporary onto its target.
-  void commit()
+  /// Renames the temporary of `target` (as given to add()) onto it.
+  void commit(const std::string& target)
   {
     for(std::size_t i = 0; i < items_.size(); ++i)
-    {
-      if(std::rename(items_[i].temp.c_str(), items_[i].target.c_str()) != 0)
-        throw Error("cannot write " + items_[i].what + " '" + items_[i].target + "': " +
-                    std::strerror(errno));
-      items_[i].temp.clear();
-      internal::staged_paths[i][0] = '\0';
-    }
+      if(items_[i].target == target && !items_[i].temp.empty())
+      {
+        if(std::rename(items_[i].temp.c_str(), items_[i].target.c_str()) != 0)
+          throw Error("cannot write " + items_[i].what + " '" + items_[i].target + "': " + std::strerror(errno));
+        items_[i].temp.clear();
+        internal::staged_paths[i][0] = '\0';
+        committed_ += (committed_.empty() ? "" : ", ") + items_[i].what + " '" + items_[i].target + "'";
+      }
   }
+
+  /// The targets renamed so far, for the error line of a later failure
+  /// ("OUTPUT 'a.ply', PICTURE 'a.png'"); empty when none.
+  const std::string& committed() const { return committed_; }
 
   /// Removes the temporaries not yet renamed.
   void discard()
@@ -120,6 +126,7 @@ private:
     std::string target, temp, what;
   };
   std::vector<Item> items_;
+  std::string committed_;
 };
 
 } // namespace orient_points

@@ -16,8 +16,6 @@
 // the reconstruction nor drawn.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/write_ply_points.h>
-#include <CGAL/IO/write_xyz_points.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -67,7 +65,6 @@ using op::internal::first_line;
 using op::internal::one_line;
 typedef CGAL::Nth_of_tuple_property_map<0, Entry> Point_map;
 typedef CGAL::Nth_of_tuple_property_map<1, Entry> Normal_map;
-typedef CGAL::Nth_of_tuple_property_map<3, Entry> Confidence_map;
 
 typedef CGAL::Parallel_if_available_tag Concurrency;
 
@@ -214,8 +211,9 @@ void write_mesh(const std::string& path, const std::string& extension, const Mes
     throw op::Error("cannot write MESH: " + std::string(std::strerror(errno)));
 }
 
-void write_points(const std::string& path, const std::string& extension, const std::vector<Entry>& points,
-                  bool ascii, bool confidence)
+/// Writes `points` (INPUT as read, with the oriented normals) with every
+/// property to a PLY file; to .xyz and .pwn files, points and normals only.
+void write_points(const std::string& path, const std::string& extension, const op::Point_set& points, bool ascii)
 {
   std::ofstream os(path, std::ios::binary);
   bool ok = bool(os);
@@ -224,23 +222,13 @@ void write_points(const std::string& path, const std::string& extension, const s
     if(extension == "ply")
     {
       if(ascii)
-      {
         CGAL::IO::set_ascii_mode(os);
-        os.precision(17);
-      }
       else
         CGAL::IO::set_binary_mode(os);
-      if(confidence)
-        ok = CGAL::IO::write_PLY_with_properties(
-          os, points, CGAL::IO::make_ply_point_writer(Point_map()), CGAL::IO::make_ply_normal_writer(Normal_map()),
-          std::make_pair(Confidence_map(), CGAL::IO::PLY_property<int>("confidence")));
-      else
-        ok = CGAL::IO::write_PLY_with_properties(os, points, CGAL::IO::make_ply_point_writer(Point_map()),
-                                                 CGAL::IO::make_ply_normal_writer(Normal_map()));
+      ok = CGAL::IO::write_PLY(os, points, CGAL::parameters::stream_precision(17));
     }
     else
-      ok = CGAL::IO::write_XYZ(
-        os, points, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()).stream_precision(17));
+      ok = CGAL::IO::write_XYZ(os, points, CGAL::parameters::stream_precision(17));
     os.close();
     ok = ok && bool(os);
   }
@@ -459,7 +447,14 @@ private:
     op::Input_points input = op::read_input(o_.input, chatter_);
     file_has_normals_ = input.has_normals;
     if(o_.normals == op::Normals::input && !file_has_normals_)
-      throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)");
+      throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)" +
+                      (input.columns_note.empty() ? std::string() : ": its " + input.columns_note));
+    file_points_ = std::move(input.file_points);
+    const std::vector<std::string> properties = file_points_.base().properties();
+    if(o_.confidence && std::count(properties.begin(), properties.end(), "confidence") > 0 &&
+       !file_points_.property_map<int>("confidence").second)
+      throw op::Error("INPUT '" + o_.input + "' has a property \"confidence\" that is not an int: --confidence "
+                      "would write a second one");
     size_ = input.size;
     // Points with finite coordinates are the work; the others are kept aside.
     work_ = std::move(input.finite);
@@ -471,6 +466,8 @@ private:
                  o_.input +
                  (non_finite_.empty() ? std::string()
                                       : ", " + std::to_string(non_finite_.size()) + " with non-finite coordinates"));
+    if(!input.columns_note.empty())
+      log_.note("INPUT's " + input.columns_note);
   }
 
   void estimate_normals()
@@ -602,19 +599,34 @@ private:
   {
     stage_ = "writing OUTPUT";
     const Stopwatch watch;
-    std::vector<Entry> oriented_only;
+    // file_points_ is INPUT in its order, as points_: the normals and votes go in place.
+    if(!file_points_.has_normal_map())
+      file_points_.add_normal_map();
+    op::Point_set::Property_map<int> confidence;
+    if(o_.confidence)
+      confidence = file_points_.add_property_map<int>("confidence", 0).first;
+    auto it = file_points_.begin();
+    for(const Entry& e : points_)
+    {
+      file_points_.normal(*it) = std::get<1>(e);
+      if(o_.confidence)
+        confidence[*it] = std::get<3>(e);
+      ++it;
+    }
     if(o_.drop_unoriented)
-      std::copy_if(points_.begin(), points_.end(), std::back_inserter(oriented_only),
-                   [](const Entry& e) { return std::get<1>(e) != CGAL::NULL_VECTOR; });
-    const std::vector<Entry>& output = o_.drop_unoriented ? oriented_only : points_;
+      file_points_.remove(std::stable_partition(file_points_.begin(), file_points_.end(),
+                                                [this](op::Point_set::Index i) {
+                                                  return file_points_.normal(i) != CGAL::NULL_VECTOR;
+                                                }),
+                          file_points_.end());
     const std::string extension = op::internal::lower_extension(o_.output);
-    write_points(output_temp_, extension, output, o_.ascii, o_.confidence);
+    write_points(output_temp_, extension, file_points_, o_.ascii);
     staged_.commit(o_.output);
     log_.stage("write", watch.seconds(),
                o_.output + ": " +
                  (extension == "ply" ? std::string(o_.ascii ? "ASCII" : "binary") + " PLY" : std::string("text")) +
-                 ", " + std::to_string(output.size()) + " points with normals" +
-                 (o_.confidence ? " and confidence" : ""));
+                 ", " + std::to_string(file_points_.size()) + " points with normals" +
+                 (o_.confidence ? " and confidence" : "") + kept_properties(extension));
   }
 
   void render()
@@ -688,6 +700,18 @@ private:
     return oriented;
   }
 
+  /// ", and INPUT's properties red, green, blue" for a PLY OUTPUT; empty when there are none.
+  std::string kept_properties(const std::string& extension) const
+  {
+    std::string names;
+    for(const std::string& name : file_points_.base().properties())
+      if(name != "index" && name != "point" && name != "normal" && (name != "confidence" || !o_.confidence))
+        names += (names.empty() ? "" : ", ") + name;
+    if(names.empty())
+      return std::string();
+    return extension == "ply" ? ", and INPUT's properties " + names : " (a PLY OUTPUT would keep INPUT's " + names + ")";
+  }
+
   const op::Options& o_;
   std::ostringstream& chatter_; // where CGAL's messages go
   std::string& stage_;
@@ -701,6 +725,7 @@ private:
   std::vector<Entry> work_;       // until orient()'s end: the points with finite coordinates
   std::vector<Entry> non_finite_; // and the others
   std::vector<Entry> points_;     // from orient()'s end: all of INPUT, in its order
+  op::Point_set file_points_;     // INPUT as read, with its properties: what OUTPUT writes
   std::size_t oriented_ = 0;      // how many are oriented (a non-zero normal)
 };
 

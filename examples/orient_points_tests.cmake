@@ -19,6 +19,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     format_ply_binary format_ply_ascii format_xyz format_pwn
     # Each input format.
     input_ply input_off input_pwn
+    # What OUTPUT keeps of INPUT: PLY properties, an .xyz file's colours and extra columns.
+    ply_properties_kept xyz_colours_are_not_normals xyz_extra_column
     # Normals and methods.
     normals_pca normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
@@ -35,7 +37,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
     error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_solved_points_zero error_solved_points_text error_viewpoints_7 error_viewpoints_both
     error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
-    error_normals_input_without_normals error_normals_unknown error_method_unknown error_mst_option_with_cv
+    error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_normals_unknown error_method_unknown error_mst_option_with_cv
     error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
     error_mesh_extension error_picture_extension error_confidence_xyz error_confidence_mst error_same_target
     error_output_is_input error_output_is_input_by_another_path error_mesh_is_input
@@ -155,6 +157,46 @@ elseif(CASE MATCHES "^input_")
   sphere(sphere.${ext} 1500 ${options})
   tool_then_check(TOOL_ARGS "${WORK}/sphere.${ext}" -o "${WORK}/out.xyz"
                   CHECK_ARGS points "${WORK}/sphere.${ext}" "${WORK}/out.xyz")
+
+elseif(CASE STREQUAL "ply_properties_kept")
+  # Colours and a label, in order and type, beside the normals and the votes; a text OUTPUT says what it leaves out.
+  sphere(sphere.ply 1500 --colours --label)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.ply" -o "${OUT}" --confidence
+                  CHECK_ARGS properties "${WORK}/sphere.ply" "${OUT}")
+  run_ok("${CHECK}" points "${WORK}/sphere.ply" "${OUT}" --confidence)
+  file(READ "${OUT}" head LIMIT 400)
+  if(NOT head MATCHES "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int label\nproperty double nx\nproperty double ny\nproperty double nz\nproperty int confidence\n")
+    message(FATAL_ERROR "the PLY header does not list INPUT's properties, then the normals and votes:\n${head}")
+  endif()
+  if(NOT err MATCHES "and INPUT's properties red, green, blue, label")
+    message(FATAL_ERROR "stderr does not name the properties kept:\n${err}")
+  endif()
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.ply" -o "${WORK}/out.xyz")
+  if(NOT err MATCHES "a PLY OUTPUT would keep INPUT's red, green, blue, label")
+    message(FATAL_ERROR "stderr does not say what a text OUTPUT leaves out:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "xyz_colours_are_not_normals")
+  # "x y z r g b": CGAL's reader would take the colours for normals. They are read as colours, kept in a PLY OUTPUT.
+  sphere(sphere.xyz 1500 --colours)
+  sphere(reference.ply 1500 --colours)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}"
+                  CHECK_ARGS properties "${WORK}/reference.ply" "${OUT}")
+  run_ok("${CHECK}" points "${WORK}/reference.ply" "${OUT}")
+  if(NOT err MATCHES "points without normals" OR NOT err MATCHES "note: INPUT's columns 4-6 are colours")
+    message(FATAL_ERROR "stderr does not say the columns are colours:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "xyz_extra_column")
+  # "x y z label": CGAL's reader refuses 4 columns ("incomplete normal coordinates"); the 4th is kept as column_4.
+  sphere(sphere.xyz 1500 --label)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --ascii)
+  file(READ "${OUT}" head LIMIT 400)
+  if(NOT head MATCHES "property double column_4\n" OR NOT err MATCHES "4 columns: x y z and column_4, not normals")
+    message(FATAL_ERROR "column_4 is not in OUTPUT, or stderr does not say so:\n${head}\n${err}")
+  endif()
+  sphere(reference.ply 1500)
+  run_ok("${CHECK}" points "${WORK}/reference.ply" "${OUT}")
 
 elseif(CASE STREQUAL "normals_pca")
   sphere(sphere.xyz 1500)
@@ -472,6 +514,14 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "normals_input_without_normals")
     set(args "${IN}" ${targets} --normals input)
     set(expect "has no normals")
+  elseif(name STREQUAL "normals_input_colours")
+    sphere(colours.xyz 1500 --colours)
+    set(args "${WORK}/colours.xyz" ${targets} --normals input)
+    set(expect "has no normals (--normals input needs them): its columns 4-6 are colours")
+  elseif(name STREQUAL "confidence_of_another_type")
+    file(WRITE "${WORK}/float_confidence.ply" "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty float confidence\nend_header\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n")
+    set(args "${WORK}/float_confidence.ply" -o "${OUT}" --confidence)
+    set(expect "has a property \"confidence\" that is not an int")
   elseif(name STREQUAL "normals_unknown")
     set(args "${IN}" ${targets} --normals magic)
     set(expect "--normals must be jet, pca or input")

@@ -77,9 +77,16 @@ minimum spanning tree) and writes the points, in INPUT's order, with unit
 normals to OUTPUT. INPUT's own normals are used with --normals input only.
 The reconstruction and the picture use the oriented points only.
 
+An .xyz or .pwn INPUT is "x y z" or "x y z nx ny nz" per line; columns 4-6
+that are integers 0-255 and not unit triples are read as colours, and 4 or 5
+columns as x y z and extra values (column_4, column_5), never as normals.
+
 Output:
-  -o, --output FILE          .ply (binary unless --ascii), .xyz or .pwn
-                             ("x y z nx ny nz" per line)
+  -o, --output FILE          .ply (binary unless --ascii): INPUT's points
+                             with all their properties (colours, labels,
+                             extra columns), in type (coordinates and
+                             normals as double), the normals replaced; .xyz
+                             or .pwn: "x y z nx ny nz" per line
   --ascii                    write PLY files as text
   --confidence               add each point's visibility vote to the PLY
                              OUTPUT as the int property "confidence"

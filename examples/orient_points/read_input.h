@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -33,6 +34,8 @@ typedef Kernel::Vector_3 Vector;
 /// One point: position, normal, index in INPUT, visibility vote.
 typedef std::tuple<Point, Vector, std::size_t, int> Entry;
 
+typedef CGAL::Point_set_3<Point, Vector> Point_set;
+
 /// The points of INPUT, split by whether their coordinates are finite; both
 /// lists in INPUT order, with the file's normal (or 0 0 0 when it has none,
 /// and always for non-finite points) and a vote of 0.
@@ -42,6 +45,12 @@ struct Input_points
   std::vector<Entry> non_finite;
   std::size_t size = 0;
   bool has_normals = false;
+  /// INPUT as read, in its order, with all its per-point properties (PLY
+  /// properties; an .xyz file's colours and extra columns): what OUTPUT keeps.
+  Point_set file_points;
+  /// What the columns of an .xyz or .pwn INPUT were taken for, when not
+  /// "x y z" nor "x y z nx ny nz"; empty otherwise.
+  std::string columns_note;
 };
 
 namespace internal {
@@ -86,6 +95,117 @@ inline int affine_dimension(const std::vector<Point>& points)
   auto i3 = std::find_if(points.begin(), points.end(),
                          [&](const Point& p) { return CGAL::orientation(p0, p1, p2, p) != CGAL::COPLANAR; });
   return i3 == points.end() ? 2 : 3;
+}
+
+/// How the columns of an .xyz or .pwn file read, from its first 1000 lines
+/// with numbers (a first line holding one number, a point count, is skipped
+/// as CGAL's reader does).
+struct Xyz_columns
+{
+  std::size_t count = 3;   // numbers on the shortest line; 3 when none was found
+  bool mixed = false;      // lines with different counts
+  bool colours = false;    // columns 4-6 integers in 0-255 and not all unit triples
+};
+
+/// The numbers at the start of `line` (up to the first word that is none).
+inline std::vector<double> leading_numbers(const std::string& line)
+{
+  std::vector<double> numbers;
+  const char* at = line.c_str();
+  for(;;)
+  {
+    char* end = nullptr;
+    const double v = std::strtod(at, &end);
+    if(end == at)
+      break;
+    numbers.push_back(v);
+    at = end;
+  }
+  return numbers;
+}
+
+inline bool skipped_xyz_line(const std::string& line)
+{
+  const std::size_t first = line.find_first_not_of(" \t\r");
+  return first == std::string::npos || line[first] == '#';
+}
+
+inline Xyz_columns xyz_columns(const std::string& path)
+{
+  std::ifstream is(path);
+  Xyz_columns columns;
+  std::size_t lines = 0, smallest = 0, largest = 0;
+  bool all_integer_triples = true, any_long_triple = false;
+  std::string line;
+  for(std::size_t number = 1; lines < 1000 && std::getline(is, line); ++number)
+  {
+    if(skipped_xyz_line(line))
+      continue;
+    const std::vector<double> v = leading_numbers(line);
+    if(v.size() < 3) // a point count on the first line, or an error CGAL's reader reports
+      continue;
+    ++lines;
+    smallest = lines == 1 ? v.size() : std::min(smallest, v.size());
+    largest = std::max(largest, v.size());
+    if(v.size() >= 6)
+    {
+      for(int i = 3; i < 6; ++i)
+        all_integer_triples = all_integer_triples && v[i] >= 0. && v[i] <= 255. && v[i] == std::floor(v[i]);
+      any_long_triple = any_long_triple || v[3] * v[3] + v[4] * v[4] + v[5] * v[5] > 1.5 * 1.5;
+    }
+  }
+  if(lines == 0)
+    return columns;
+  columns.count = smallest;
+  columns.mixed = smallest != largest;
+  columns.colours = smallest >= 6 && all_integer_triples && any_long_triple;
+  return columns;
+}
+
+/// Reads an .xyz or .pwn file whose columns CGAL's reader would misread
+/// (colours as normals) or refuse (4 or 5 columns): x y z as the point,
+/// colours as the uchar properties red, green, blue, any other column as the
+/// double property column_N (N counted from 1).
+inline void read_xyz_columns(const std::string& path, const Xyz_columns& columns, Point_set& points)
+{
+  std::vector<Point_set::Property_map<double>> extra;
+  Point_set::Property_map<unsigned char> rgb[3];
+  for(std::size_t c = 3; c < columns.count; ++c)
+    if(columns.colours && c < 6)
+      rgb[c - 3] = points.add_property_map<unsigned char>(c == 3 ? "red" : c == 4 ? "green" : "blue", 0).first;
+    else
+      extra.push_back(points.add_property_map<double>("column_" + std::to_string(c + 1), 0.).first);
+  std::ifstream is(path);
+  std::string line;
+  bool first_data_line = true;
+  for(std::size_t number = 1; std::getline(is, line); ++number)
+  {
+    if(skipped_xyz_line(line))
+      continue;
+    const std::vector<double> v = leading_numbers(line);
+    if(first_data_line && v.size() == 1) // the point count
+    {
+      first_data_line = false;
+      continue;
+    }
+    first_data_line = false;
+    if(v.size() < columns.count)
+      throw Error("cannot read INPUT '" + path + "': not a valid " + lower_extension(path) + " point file (line " +
+                  std::to_string(number) + ": " + std::to_string(v.size()) + " numbers, expected " +
+                  std::to_string(columns.count) + ")");
+    const Point_set::Index index = *points.insert(Point(v[0], v[1], v[2]));
+    std::size_t next_extra = 0;
+    for(std::size_t c = 3; c < columns.count; ++c)
+      if(columns.colours && c < 6)
+      {
+        if(!(v[c] >= 0. && v[c] <= 255. && v[c] == std::floor(v[c])))
+          throw Error("cannot read INPUT '" + path + "': line " + std::to_string(number) + ", column " +
+                      std::to_string(c + 1) + ": not a colour (an integer 0-255) as on the lines before");
+        rgb[c - 3][index] = (unsigned char)(v[c]);
+      }
+      else
+        extra[next_extra++][index] = v[c];
+  }
 }
 
 } // namespace internal
@@ -163,19 +283,35 @@ inline void check_ply_header(const std::string& path)
 /// CGAL's jet fitting crashes on coincident points).
 inline Input_points read_input(const std::string& path, std::ostringstream& chatter)
 {
-  if(internal::lower_extension(path) == "ply")
+  const std::string extension = internal::lower_extension(path);
+  if(extension == "ply")
     check_ply_header(path);
-  CGAL::Point_set_3<Point, Vector> file_points;
-  chatter.str("");
-  if(!CGAL::IO::read_point_set(path, file_points))
+  Input_points input;
+  Point_set& file_points = input.file_points;
+  const internal::Xyz_columns columns =
+    extension == "xyz" || extension == "pwn" ? internal::xyz_columns(path) : internal::Xyz_columns();
+  if(!columns.mixed && (columns.colours || columns.count == 4 || columns.count == 5))
   {
-    const std::string why = internal::first_line(chatter.str());
-    throw Error("cannot read INPUT '" + path + "': not a valid " + internal::lower_extension(path) +
-                " point file" + (why.empty() ? "" : " (" + why + ")"));
+    internal::read_xyz_columns(path, columns, file_points);
+    input.columns_note =
+      columns.colours ? "columns 4-6 are colours (integers 0-255), not normals: a PLY OUTPUT keeps them as red, "
+                        "green, blue"
+                      : std::to_string(columns.count) + " columns: x y z and " +
+                          (columns.count == 4 ? "column_4" : "column_4, column_5") +
+                          ", not normals, which a PLY OUTPUT keeps";
+  }
+  else
+  {
+    chatter.str("");
+    if(!CGAL::IO::read_point_set(path, file_points))
+    {
+      const std::string why = internal::first_line(chatter.str());
+      throw Error("cannot read INPUT '" + path + "': not a valid " + extension + " point file" +
+                  (why.empty() ? "" : " (" + why + ")"));
+    }
   }
   if(file_points.size() == 0)
     throw Error("INPUT '" + path + "' holds no point");
-  Input_points input;
   input.size = file_points.size();
   input.has_normals = file_points.has_normal_map();
   input.finite.reserve(input.size);

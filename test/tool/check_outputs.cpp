@@ -12,6 +12,10 @@
 //     property "confidence" (0 on unorientable points, non-zero on at least
 //     a fraction V, default 0.5, of the others);
 //     without, it has none.
+//   orient_points_check properties REFERENCE OUTPUT
+//     Every property of REFERENCE's points but the coordinates and normals
+//     (PLY properties such as colours and labels) is in OUTPUT with the same
+//     type and, point by point, the same values.
 //   orient_points_check mesh MESH [--min-faces N]
 //     MESH is a closed triangle mesh with at least N faces (default 100)
 //     whose vertices lie on the test sphere (centre 0.3,-0.2,0.5, radius 1.5).
@@ -75,6 +79,58 @@ std::string str(const Point& p)
   os.precision(17);
   os << p;
   return os.str();
+}
+
+/// When `name` is a property of type T in `reference`: "" if `output` has it
+/// with the same values, else what differs. "-" when `reference` has no such T property.
+template <typename T>
+std::string compare_property(const Point_set& reference, const Point_set& output, const std::string& name)
+{
+  const auto [expected, in_reference] = reference.property_map<T>(name);
+  if(!in_reference)
+    return "-";
+  const auto [written, in_output] = output.property_map<T>(name);
+  if(!in_output)
+    return "OUTPUT has no property " + name + " of the reference's type";
+  auto it = output.begin();
+  std::size_t i = 0;
+  for(auto ref = reference.begin(); ref != reference.end(); ++ref, ++it, ++i)
+    if(!(expected[*ref] == written[*it]))
+      return "property " + name + " differs at point " + std::to_string(i);
+  return "";
+}
+
+int check_properties(int argc, char** argv)
+{
+  if(argc != 4)
+    return fail("properties REFERENCE OUTPUT");
+  Point_set reference, output;
+  if(!CGAL::IO::read_point_set(argv[2], reference))
+    return fail(std::string("cannot read reference ") + argv[2]);
+  if(!CGAL::IO::read_point_set(argv[3], output))
+    return fail(std::string("cannot read output ") + argv[3]);
+  if(output.size() != reference.size())
+    return fail("output has " + std::to_string(output.size()) + " points, expected " +
+                std::to_string(reference.size()));
+  std::string checked;
+  for(const std::string& name : reference.base().properties())
+  {
+    if(name == "index" || name == "point" || name == "normal")
+      continue;
+    std::string result = compare_property<unsigned char>(reference, output, name);
+    for(const auto& compare : {compare_property<int>, compare_property<float>, compare_property<double>})
+      if(result == "-")
+        result = compare(reference, output, name);
+    if(result == "-")
+      return fail("reference property " + name + " has a type the check does not know");
+    if(!result.empty())
+      return fail(result);
+    checked += " " + name;
+  }
+  if(checked.empty())
+    return fail("the reference has no property to compare");
+  std::cout << "OK: " << output.size() << " points, the same" << checked << std::endl;
+  return 0;
 }
 
 int check_points(int argc, char** argv)
@@ -273,9 +329,11 @@ int main(int argc, char** argv)
   const std::string what = argc > 1 ? argv[1] : "";
   if(what == "points")
     return check_points(argc, argv);
+  if(what == "properties")
+    return check_properties(argc, argv);
   if(what == "mesh")
     return check_mesh(argc, argv);
   if(what == "png")
     return check_png(argc, argv);
-  return fail("usage: orient_points_check points|mesh|png ...");
+  return fail("usage: orient_points_check points|properties|mesh|png ...");
 }

@@ -4,12 +4,15 @@
 //
 //   orient_points_make_sphere OUT N [--normals none|outward|inward|random]
 //                             [--zero-normal-every M] [--nan-every M]
-//                             [--seed S] [--ascii]
+//                             [--seed S] [--ascii] [--colours] [--label]
 //
 // The sphere has centre (0.3, -0.2, 0.5) and radius 1.5, so the tool's
 // normalization is exercised. --zero-normal-every M gives every M-th point
 // the normal 0 0 0 (unorientable); --nan-every M gives every M-th point NaN
-// coordinates. Points 0, M, 2M... counting from M-1.
+// coordinates. Points 0, M, 2M... counting from M-1. --colours adds the
+// colours red, green, blue (uchar PLY properties; in a text file three
+// columns after x y z), --label an int label (a PLY property; in a text file
+// one column), both from the point's index.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -32,7 +35,7 @@ int main(int argc, char** argv)
   if(argc < 3)
   {
     std::cerr << "usage: " << argv[0] << " OUT N [--normals none|outward|inward|random] "
-              << "[--zero-normal-every M] [--nan-every M] [--seed S] [--ascii]\n";
+              << "[--zero-normal-every M] [--nan-every M] [--seed S] [--ascii] [--colours] [--label]\n";
     return 2;
   }
   const std::string out = argv[1];
@@ -40,7 +43,7 @@ int main(int argc, char** argv)
   std::string normals = "none";
   long zero_every = 0, nan_every = 0;
   unsigned seed = 7;
-  bool ascii = false;
+  bool ascii = false, colours = false, label = false;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -49,6 +52,8 @@ int main(int argc, char** argv)
     else if(a == "--nan-every" && i + 1 < argc) nan_every = std::atol(argv[++i]);
     else if(a == "--seed" && i + 1 < argc) seed = unsigned(std::atol(argv[++i]));
     else if(a == "--ascii") ascii = true;
+    else if(a == "--colours") colours = true;
+    else if(a == "--label") label = true;
     else
     {
       std::cerr << "make_sphere: unknown argument " << a << "\n";
@@ -67,6 +72,13 @@ int main(int argc, char** argv)
   CGAL::Point_set_3<Point, Vector> points;
   if(normals != "none")
     points.add_normal_map();
+  CGAL::Point_set_3<Point, Vector>::Property_map<unsigned char> rgb[3];
+  if(colours)
+    for(int c = 0; c < 3; ++c)
+      rgb[c] = points.add_property_map<unsigned char>(c == 0 ? "red" : c == 1 ? "green" : "blue", 0).first;
+  CGAL::Point_set_3<Point, Vector>::Property_map<int> labels;
+  if(label)
+    labels = points.add_property_map<int>("label", 0).first;
   for(long i = 0; i < count; ++i)
   {
     // Uniform on the sphere: z uniform in [-1, 1], angle uniform.
@@ -80,6 +92,14 @@ int main(int argc, char** argv)
       p = Point(nan, nan, nan);
     }
     auto it = points.insert(p);
+    if(colours)
+    {
+      rgb[0][*it] = (unsigned char)(i % 256);
+      rgb[1][*it] = (unsigned char)(i * 7 % 256);
+      rgb[2][*it] = 200; // never a unit normal
+    }
+    if(label)
+      labels[*it] = int(i);
     if(normals != "none")
     {
       double sign = normals == "outward" ? 1. : normals == "inward" ? -1. : (random.get_bool() ? 1. : -1.);
@@ -114,6 +134,10 @@ int main(int argc, char** argv)
         os << points.point(*it);
         if(points.has_normal_map())
           os << ' ' << points.normal(*it);
+        if(colours)
+          os << ' ' << int(rgb[0][*it]) << ' ' << int(rgb[1][*it]) << ' ' << int(rgb[2][*it]);
+        if(label)
+          os << ' ' << labels[*it];
         os << '\n';
       }
     }

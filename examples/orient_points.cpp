@@ -21,12 +21,14 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/compute_average_spacing.h>
+#include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/orient_by_contraction_visibility.h>
 #include <CGAL/pca_estimate_normals.h>
 #include <CGAL/poisson_surface_reconstruction.h>
 #include <CGAL/property_map.h>
+#include <CGAL/remove_outliers.h>
 
 #include "orient_points/options.h"
 #include "orient_points/progress.h"
@@ -88,6 +90,13 @@ bool usable_normal(const Vector& n)
 }
 
 Vector unit(const Vector& n) { return n / std::sqrt(n.squared_length()); }
+
+std::string format_number(double v)
+{
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 std::string format_seconds(double s)
 {
@@ -404,6 +413,7 @@ public:
   {
     check_before_work();
     read();
+    thin();
     estimate_normals();
     orient();
     write_output();
@@ -468,6 +478,73 @@ private:
                                       : ", " + std::to_string(non_finite_.size()) + " with non-finite coordinates"));
     if(!input.columns_note.empty())
       log_.note("INPUT's " + input.columns_note);
+  }
+
+  /// --remove-outliers and --simplify, on the points with finite coordinates.
+  void thin()
+  {
+    if(!o_.outlier_factor && !o_.simplify_factor)
+      return;
+    stage_ = "thinning";
+    const Stopwatch watch;
+    if(work_.size() < 25)
+      throw op::Error("--remove-outliers and --simplify need at least 25 points with finite coordinates, INPUT has " +
+                      std::to_string(work_.size()));
+    const auto np = CGAL::parameters::point_map(Point_map());
+    std::string text;
+    if(o_.outlier_factor)
+    {
+      const unsigned k = 24;
+      const double mean = CGAL::compute_average_spacing<Concurrency>(work_, k, np);
+      const std::size_t before = work_.size();
+      work_.erase(CGAL::remove_outliers<Concurrency>(
+                    work_, k, np.threshold_percent(100.).threshold_distance(*o_.outlier_factor * mean)),
+                  work_.end());
+      const std::size_t removed = before - work_.size();
+      text = std::to_string(removed) + (removed == 1 ? " outlier" : " outliers") + " removed (mean distance to 24 neighbours above " +
+             format_number(*o_.outlier_factor) + " x its average " + format_number(mean) + ")";
+    }
+    if(o_.simplify_factor)
+    {
+      const double spacing = CGAL::compute_average_spacing<Concurrency>(work_, 6, np);
+      const std::size_t before = work_.size();
+      work_.erase(CGAL::grid_simplify_point_set(work_, *o_.simplify_factor * spacing, np), work_.end());
+      text += (text.empty() ? "" : "; ") + std::to_string(before - work_.size()) +
+              " removed by the grid of cell " + format_number(*o_.simplify_factor * spacing);
+    }
+    keep_only_work_and_non_finite();
+    log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
+    if(!o_.reconstruct.empty())
+      check_reconstructible(positions(work_), "the set of points left by thinning");
+  }
+
+  /// After points were left out of work_: INPUT's points are those of work_ and non_finite_,
+  /// renumbered in INPUT's order, and file_points_ keeps only those.
+  void keep_only_work_and_non_finite()
+  {
+    std::vector<std::size_t> new_index(size_, std::size_t(-1));
+    for(const Entry& e : work_)
+      new_index[std::get<2>(e)] = 0;
+    for(const Entry& e : non_finite_)
+      new_index[std::get<2>(e)] = 0;
+    std::size_t count = 0;
+    for(std::size_t& index : new_index)
+      if(index == 0)
+        index = count++;
+    std::sort(work_.begin(), work_.end(),
+              [](const Entry& a, const Entry& b) { return std::get<2>(a) < std::get<2>(b); });
+    for(Entry& e : work_)
+      std::get<2>(e) = new_index[std::get<2>(e)];
+    for(Entry& e : non_finite_)
+      std::get<2>(e) = new_index[std::get<2>(e)];
+    // A freshly read Point_set_3's index is the point's place in INPUT.
+    file_points_.remove(std::stable_partition(file_points_.begin(), file_points_.end(),
+                                              [&new_index](op::Point_set::Index i) {
+                                                return new_index[std::size_t(i)] != std::size_t(-1);
+                                              }),
+                        file_points_.end());
+    file_points_.collect_garbage();
+    size_ = count;
   }
 
   void estimate_normals()

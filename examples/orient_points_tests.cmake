@@ -22,6 +22,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # What OUTPUT keeps of INPUT: PLY properties, an .xyz file's colours and extra columns.
     ply_properties_kept xyz_colours_are_not_normals xyz_extra_column
     # Normals and methods.
+    # Thinning.
+    remove_outliers simplify
     normals_pca normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
     confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
@@ -34,7 +36,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_garbage_ply error_truncated_ply error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_unknown_option error_missing_output
     error_output_extension error_output_folder_missing error_two_inputs error_missing_value
     error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
-    error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
+    error_remove_outliers_zero error_simplify_text error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
     error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_solved_points_zero error_solved_points_text error_viewpoints_7 error_viewpoints_both
     error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
     error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_normals_unknown error_method_unknown error_mst_option_with_cv
@@ -198,6 +200,30 @@ elseif(CASE STREQUAL "xyz_extra_column")
   sphere(reference.ply 1500)
   run_ok("${CHECK}" points "${WORK}/reference.ply" "${OUT}")
 
+elseif(CASE STREQUAL "remove_outliers")
+  # 20 points far from the sphere are left out; the sphere's points are all kept, in order.
+  sphere(sphere.xyz 1500)
+  file(READ "${WORK}/sphere.xyz" points)
+  foreach(i RANGE 1 20)
+    math(EXPR x "${i} * 3 - 30")
+    string(APPEND points "${x} 12 -9\n")
+  endforeach()
+  file(WRITE "${WORK}/with_outliers.xyz" "${points}")
+  tool_then_check(TOOL_ARGS "${WORK}/with_outliers.xyz" -o "${OUT}" --remove-outliers 2
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --subset)
+  if(NOT err MATCHES "thin +[0-9.]+ s +20 outliers removed [^\n]*: 1500 points left")
+    message(FATAL_ERROR "stderr does not report the 20 outliers removed:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "simplify")
+  sphere(sphere.xyz 3000)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --simplify 2 --confidence
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --subset --confidence --min-voted 0.3)
+  string(REGEX MATCH "removed by the grid of cell [^\n]*: ([0-9]+) points left" line "${err}")
+  if(NOT line OR CMAKE_MATCH_1 LESS 300 OR CMAKE_MATCH_1 GREATER 2000)
+    message(FATAL_ERROR "stderr does not report a thinned set (300 to 2000 of 3000 points):\n${err}")
+  endif()
+
 elseif(CASE STREQUAL "normals_pca")
   sphere(sphere.xyz 1500)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals pca --normal-neighbors 12
@@ -331,7 +357,7 @@ elseif(CASE STREQUAL "render_back_facing")
 elseif(CASE STREQUAL "summary")
   sphere(sphere.xyz 1500)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --reconstruct "${MESH}" --render "${PIC}")
-  foreach(stage read normals orient write reconstruct render)
+  foreach(stage read normals orient write render reconstruct)
     if(NOT err MATCHES "(^|\n)${stage} +[0-9]+\\.[0-9][0-9] s ")
       message(FATAL_ERROR "no summary line with a time for the stage '${stage}':\n${err}")
     endif()
@@ -362,7 +388,7 @@ elseif(CASE STREQUAL "help")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "--help exited with ${rc}")
   endif()
-  foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --render --size --view --up --quiet
+  foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --render --size --view --up --quiet --remove-outliers --simplify
                  --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file
                  --hpr-exponent --attraction-weight --contraction-weight --confidence-scales --mst-neighbors --help)
     string(FIND "${out}" "  ${option} " at)
@@ -463,6 +489,12 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "neighbors_negative")
     set(args "${IN}" ${targets} --neighbors -3)
     set(expect "--neighbors expects a whole number")
+  elseif(name STREQUAL "remove_outliers_zero")
+    set(args "${IN}" ${targets} --remove-outliers 0)
+    set(expect "--remove-outliers must be positive")
+  elseif(name STREQUAL "simplify_text")
+    set(args "${IN}" ${targets} --simplify fine)
+    set(expect "--simplify expects a number")
   elseif(name STREQUAL "normal_neighbors_small")
     set(args "${IN}" ${targets} --normal-neighbors 4)
     set(expect "at least 6 for jet")
@@ -617,7 +649,7 @@ elseif(CASE MATCHES "^error_")
   endif()
   # One line on stderr says what was wrong, after the summary lines of the stages that ended; nothing on stdout.
   set(rest "${err}")
-  set(stage_lines "^((read|normals|orient|write|render|reconstruct) +[0-9]+\\.[0-9][0-9] s [^\n]*\n)+")
+  set(stage_lines "^((read|thin|normals|orient|write|render|reconstruct) +[0-9]+\\.[0-9][0-9] s [^\n]*\n)+")
   if(rest MATCHES "${stage_lines}")
     string(REGEX REPLACE "${stage_lines}" "" rest "${rest}")
   endif()

@@ -34,6 +34,9 @@ struct Options
 {
   std::string input;
   std::string output;
+  // Thinning before the normals: factors of the average spacing, unset: off.
+  std::optional<double> outlier_factor;
+  std::optional<double> simplify_factor;
   Normals normals = Normals::jet;
   std::size_t normal_neighbors = 18;
   Method method = Method::contraction_visibility;
@@ -108,6 +111,17 @@ Output:
                              bar (on a terminal, for stages that take more
                              than half a second) and one summary line per
                              stage, with its time, as the stage ends
+
+Thinning (before the normals; OUTPUT then holds the points kept, in
+INPUT's order):
+  --remove-outliers F        leave out the points whose mean distance to
+                             their 24 nearest neighbours exceeds F times
+                             its average over all points
+                             (CGAL::remove_outliers; F > 0, e.g. 2)
+  --simplify F               keep one point per cell of a grid of F times
+                             the average spacing (mean distance to the 6
+                             nearest neighbours; CGAL::grid_simplify_point_set;
+                             F > 0, e.g. 2 keeps about a third)
 
 Unoriented normals:
   --normals jet|pca|input    jet fitting (default), PCA, or the normals of
@@ -294,6 +308,13 @@ inline Options parse_options(int argc, char** argv)
       else if(v == "pca") o.normals = Normals::pca;
       else if(v == "input") o.normals = Normals::input;
       else throw Error("--normals must be jet, pca or input, not '" + v + "'");
+    }
+    else if(name == "--remove-outliers" || name == "--simplify")
+    {
+      const double f = parse_double(name, next());
+      if(!(f > 0.))
+        throw Error(name + " must be positive (a factor of the average spacing)");
+      (name == "--simplify" ? o.simplify_factor : o.outlier_factor) = f;
     }
     else if(name == "--normal-neighbors")
     {

@@ -3,9 +3,10 @@
 //
 //   orient_points_check points REFERENCE OUTPUT [--dropped] [--confidence]
 //                              [--min-outward F] [--inward] [--min-voted V]
+//                              [--subset]
 //     OUTPUT has REFERENCE's points in REFERENCE's order (without the ones
 //     whose reference normal is 0 0 0 or coordinates non-finite with
-//     --dropped); those unorientable ones, when kept, have the normal 0 0 0;
+//     --dropped; with --subset, some of them, in order); those unorientable ones, when kept, have the normal 0 0 0;
 //     every other normal has unit length, lies along the sphere's radius
 //     and points outwards (inwards with --inward) for at least a fraction F
 //     (default 0.99) of the points. With --confidence, OUTPUT has the int
@@ -137,12 +138,13 @@ int check_points(int argc, char** argv)
 {
   if(argc < 4)
     return fail("points REFERENCE OUTPUT [options]");
-  bool dropped = false, confidence = false, inward = false;
+  bool dropped = false, confidence = false, inward = false, subset = false;
   double min_outward = 0.99, min_voted = 0.5;
   for(int i = 4; i < argc; ++i)
   {
     const std::string a = argv[i];
     if(a == "--dropped") dropped = true;
+    else if(a == "--subset") subset = true;
     else if(a == "--confidence") confidence = true;
     else if(a == "--inward") inward = true;
     else if(a == "--min-outward" && i + 1 < argc) min_outward = std::atof(argv[++i]);
@@ -169,6 +171,23 @@ int check_points(int argc, char** argv)
       continue;
     expected_points.push_back(reference.point(*it));
     expected_orientable.push_back(orientable);
+  }
+  if(subset) // the reference points that OUTPUT kept, in order
+  {
+    std::vector<Point> kept;
+    std::vector<bool> kept_orientable;
+    std::size_t j = 0;
+    for(auto it = output.begin(); it != output.end(); ++it, ++j)
+    {
+      while(j < expected_points.size() && !same_point(expected_points[j], output.point(*it)))
+        ++j;
+      if(j == expected_points.size())
+        return fail("output point " + str(output.point(*it)) + " is not in the reference, in its order");
+      kept.push_back(expected_points[j]);
+      kept_orientable.push_back(expected_orientable[j]);
+    }
+    expected_points.swap(kept);
+    expected_orientable.swap(kept_orientable);
   }
   if(output.size() != expected_points.size())
     return fail("output has " + std::to_string(output.size()) + " points, expected " +

@@ -13,7 +13,7 @@
 // Points whose normal cannot be oriented (non-finite coordinates, zero or
 // non-finite normal) are written in place, in the input's order, with the
 // normal 0 0 0; --drop-unoriented leaves them out. They are never passed to
-// the reconstruction nor drawn.
+// the reconstruction, and drawn in grey.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -712,13 +712,17 @@ private:
       return;
     stage_ = "rendering";
     const Stopwatch watch;
+    // All the points with finite coordinates: the view and the frame are the same whatever the method.
     std::vector<op::Vec3> positions, normals;
-    positions.reserve(oriented_);
-    normals.reserve(oriented_);
-    for(const auto& [p, n] : oriented_points())
+    for(const Entry& e : points_)
     {
-      positions.push_back({{p.x(), p.y(), p.z()}});
-      normals.push_back({{n.x(), n.y(), n.z()}});
+      const Point& p = std::get<0>(e);
+      const Vector& n = std::get<1>(e);
+      if(op::internal::finite(p))
+      {
+        positions.push_back({{p.x(), p.y(), p.z()}});
+        normals.push_back({{n.x(), n.y(), n.z()}});
+      }
     }
     op::Render_settings settings;
     settings.width = o_.width;
@@ -727,11 +731,14 @@ private:
     settings.up = o_.up;
     const op::Render_result r = op::render_points(positions, normals, splat_radii(positions), settings, picture_temp_);
     staged_.commit(o_.render);
-    char text[256];
-    const std::size_t covered = r.front_pixels + r.back_pixels;
-    std::snprintf(text, sizeof(text), "%dx%d, view %.3g,%.3g,%.3g, %.1f %% of the covered pixels back-facing",
-                  o_.width, o_.height, r.view[0], r.view[1], r.view[2],
-                  covered ? 100. * double(r.back_pixels) / double(covered) : 0.);
+    char text[320];
+    const double covered = std::max<double>(1., double(r.front_pixels + r.back_pixels + r.unoriented_pixels));
+    std::snprintf(text, sizeof(text),
+                  "%dx%d, view %.3g,%.3g,%.3g, up %.3g,%.3g,%.3g; of the pixels drawn, %.1f %% show a normal "
+                  "towards the eye, %.1f %% away from it, %.1f %% an unoriented point",
+                  o_.width, o_.height, r.view[0], r.view[1], r.view[2], r.up[0], r.up[1], r.up[2],
+                  100. * double(r.front_pixels) / covered, 100. * double(r.back_pixels) / covered,
+                  100. * double(r.unoriented_pixels) / covered);
     log_.stage("render", watch.seconds(), o_.render + ": " + text);
   }
 

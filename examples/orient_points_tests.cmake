@@ -29,6 +29,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
     # Poisson and picture.
     reconstruct_off reconstruct_ply reconstruct_obj failed_reconstruction_keeps_output render render_back_facing
+    render_unoriented_grey render_up_guessed
     # stderr.
     summary quiet quiet_keeps_unoriented_note help
     # Errors: exit status 1, one error line on stderr (after the lines of the stages that ended), nothing written.
@@ -353,6 +354,40 @@ elseif(CASE STREQUAL "render_back_facing")
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --method none --render "${PIC}"
                             --size 200x200
                   CHECK_ARGS png "${PIC}" 200 200 --min-back 0.9 --max-front 0.05)
+
+elseif(CASE STREQUAL "render_unoriented_grey")
+  # A third of the normals are 0 0 0: those points are drawn, in grey, and the caption counts them.
+  sphere(sphere.xyz 3000 --normals outward --zero-normal-every 3)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --method none --render "${PIC}"
+                            --size 200x200
+                  CHECK_ARGS png "${PIC}" 200 200 --min-grey 0.1 --max-grey 0.6 --max-back 0.03)
+  if(NOT err MATCHES "% away from it, [1-4][0-9]\\.[0-9] % an unoriented point")
+    message(FATAL_ERROR "the render line does not count the unoriented points:\n${err}")
+  endif()
+
+elseif(CASE STREQUAL "render_up_guessed")
+  # A flat slab (z spread 0.2, x and y 2): z is shown upwards; --up overrides it.
+  set(slab "")
+  foreach(i RANGE 0 29)
+    foreach(j RANGE 0 29)
+      math(EXPR k "(${i} * 7 + ${j} * 3) % 5")
+      string(APPEND slab "0.${i}${j} 1.${j}${i} 0.0${k}\n")
+    endforeach()
+  endforeach()
+  file(WRITE "${WORK}/slab.xyz" "${slab}")
+  tool_then_check(TOOL_ARGS "${WORK}/slab.xyz" -o "${OUT}" --render "${PIC}" --size 100x100)
+  if(NOT err MATCHES "up 0,0,1;")
+    message(FATAL_ERROR "the render line does not show z upwards for a flat slab:\n${err}")
+  endif()
+  tool_then_check(TOOL_ARGS "${WORK}/slab.xyz" -o "${OUT}" --render "${PIC}" --size 100x100 --up 1,0,0)
+  if(NOT err MATCHES "up 1,0,0;")
+    message(FATAL_ERROR "--up was not used:\n${err}")
+  endif()
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --render "${PIC}" --size 100x100)
+  if(NOT err MATCHES "up 0,1,0;")
+    message(FATAL_ERROR "the render line does not show y upwards for a sphere:\n${err}")
+  endif()
 
 elseif(CASE STREQUAL "summary")
   sphere(sphere.xyz 1500)

@@ -63,7 +63,7 @@ struct Options
   int width = 800;
   int height = 800;
   std::optional<std::array<double, 3>> view;
-  std::array<double, 3> up = {{0., 1., 0.}};
+  std::optional<std::array<double, 3>> up; // unset: guessed from the points
   bool quiet = false;
   bool help = false;
 };
@@ -78,7 +78,8 @@ Orients the normals of the point set INPUT (.xyz, .pwn, .ply, .off, with or
 without normals) by global contraction and visibility voting (or by CGAL's
 minimum spanning tree) and writes the points, in INPUT's order, with unit
 normals to OUTPUT. INPUT's own normals are used with --normals input only.
-The reconstruction and the picture use the oriented points only.
+The reconstruction uses the oriented points only; the picture shows all the
+points with finite coordinates, the unoriented ones in grey.
 
 An .xyz or .pwn INPUT is "x y z" or "x y z nx ny nz" per line; columns 4-6
 that are integers 0-255 and not unit triples are read as colours, and 4 or 5
@@ -98,14 +99,18 @@ Output:
                              the normal 0 0 0 (stderr says how many)
   --reconstruct MESH         Poisson surface reconstruction of the oriented
                              points to MESH (.off, .ply or .obj)
-  --render PICTURE.png       splat the oriented points: front-facing points
-                             lit in orange, back-facing ones (normal pointing
-                             away from the eye) in black
+  --render PICTURE.png       splat the points: normal towards the eye lit in
+                             orange, away from the eye in black (wrong on a
+                             closed surface seen from outside, not on an
+                             open one seen from behind), unoriented in grey
   --size WxH                 picture size in pixels (default 800x800)
   --view X,Y,Z               direction from the points to the eye
                              (default: automatic, a three-quarter view of the
                              widest side)
-  --up X,Y,Z                 world direction shown upwards (default 0,1,0)
+  --up X,Y,Z                 world direction shown upwards (default 0,0,1
+                             for points that spread in z less than half as
+                             far as in x and y, a terrain or a city; 0,1,0
+                             otherwise)
   --quiet                    nothing on stderr but an error or the note on
                              points left unoriented; otherwise a progress
                              bar (on a terminal, for stages that take more

@@ -2,7 +2,9 @@
 // point is a small disc in its tangent plane, z-buffered, seen in an
 // orthographic view. Points whose normal faces the eye are lit (Lambert) in a
 // warm orange; points whose normal points away from the eye are black, so
-// wrongly oriented regions show at a glance. Written as PNG with libpng.
+// wrongly oriented regions of a closed surface show at a glance; points
+// without a normal (0 0 0: unoriented) are grey discs facing the eye.
+// Written as PNG with libpng.
 
 #ifndef ORIENT_POINTS_RENDER_H
 #define ORIENT_POINTS_RENDER_H
@@ -30,13 +32,13 @@ struct Render_settings
   int width = 800;
   int height = 800;
   std::optional<Vec3> view; // from the points towards the eye; empty: automatic
-  Vec3 up = {{0., 1., 0.}};
+  std::optional<Vec3> up;   // world direction shown upwards; empty: guessed_up()
 };
 
 struct Render_result
 {
-  Vec3 view;                  // the direction used
-  std::size_t front_pixels = 0, back_pixels = 0, background_pixels = 0;
+  Vec3 view, up; // the directions used
+  std::size_t front_pixels = 0, back_pixels = 0, unoriented_pixels = 0, background_pixels = 0;
 };
 
 namespace internal {
@@ -101,6 +103,15 @@ inline Vec3 automatic_view(const std::vector<Vec3>& points, const Vec3& centre, 
   return normalized(plus(scaled(horizontal, std::cos(elevation)), scaled(up, std::sin(elevation))));
 }
 
+/// The up direction when none is given: +z for a set that spreads in z less
+/// than half as far as in x and in y (a terrain or a city, which scanners
+/// record with z up), +y otherwise (the convention of most mesh files).
+inline Vec3 guessed_up(const Vec3& lo, const Vec3& hi)
+{
+  const double dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+  return dz < 0.5 * dx && dz < 0.5 * dy ? Vec3{{0., 0., 1.}} : Vec3{{0., 1., 0.}};
+}
+
 inline void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb)
 {
   png_image image;
@@ -120,8 +131,8 @@ inline void write_png(const std::string& path, int width, int height, const std:
 
 } // namespace internal
 
-/// Renders `points` with unit `normals` as discs of the given `radii` (in the
-/// points' units) to the PNG file `path`.
+/// Renders `points` with unit `normals` (or 0 0 0: unoriented, drawn grey) as
+/// discs of the given `radii` (in the points' units) to the PNG file `path`.
 inline Render_result render_points(const std::vector<Vec3>& points, const std::vector<Vec3>& normals,
                                    const std::vector<double>& radii, const Render_settings& settings,
                                    const std::string& path)
@@ -142,13 +153,14 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
       hi[i] = std::max(hi[i], p[i]);
     }
   const Vec3 centre = points.empty() ? Vec3{{0., 0., 0.}} : scaled(plus(lo, hi), 0.5);
-  Vec3 up = normalized(settings.up);
+  Vec3 up = normalized(settings.up ? *settings.up : guessed_up(lo, hi));
   const Vec3 e = settings.view ? normalized(*settings.view) : automatic_view(points, centre, up);
   if(std::abs(dot(e, up)) > 0.99) // looking along `up`: another up
     up = std::abs(e[2]) < 0.9 ? Vec3{{0., 0., 1.}} : Vec3{{1., 0., 0.}};
   const Vec3 r = normalized(cross(up, e));
   const Vec3 t = cross(e, r);
   result.view = e;
+  result.up = up;
   const Vec3 light = normalized(plus(plus(scaled(e, 0.9), scaled(t, 0.35)), scaled(r, -0.25)));
 
   // Screen scale: the projected points fill 90 % of the picture.
@@ -176,20 +188,25 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
   std::vector<float> depth(std::size_t(W) * H, nothing);
   std::vector<float> colour(std::size_t(W) * H * 3, 1.f); // white background
   const Vec3 warm{{0.96, 0.58, 0.22}};
+  const float grey = 0.6f;
 
   for(std::size_t i = 0; i < points.size(); ++i)
   {
     const Vec3 q = minus(points[i], centre);
-    const Vec3& n = normals[i];
+    const bool unoriented = normals[i][0] == 0. && normals[i][1] == 0. && normals[i][2] == 0.;
+    const Vec3& n = unoriented ? e : normals[i];
     const double ne = dot(n, e), nr = dot(n, r), nt = dot(n, t);
     const double px = 0.5 * W + (dot(q, r) - uc) * scale;
     const double py = 0.5 * H - (dot(q, t) - vc) * scale;
     const double d = dot(q, e);
     // At least a pixel wide.
-    const double world_radius = std::max(radii[i], 0.75 * ss / scale);
+    // An unoriented point's disc faces the eye, at half the radius not to hide the tangent discs.
+    const double world_radius = std::max(unoriented ? 0.5 * radii[i] : radii[i], 0.75 * ss / scale);
     const double rp = world_radius * scale;
     Vec3 c{{0., 0., 0.}};
-    if(ne > 0.)
+    if(unoriented)
+      c = Vec3{{grey, grey, grey}};
+    else if(ne > 0.)
       c = scaled(warm, 0.22 + 0.78 * std::max(0., dot(n, light)));
     // Tangent-plane disc: a pixel offset (a, b) along (r, t) lies at depth
     // offset z with nr a + nt b + ne z = 0, inside when a^2 + b^2 + z^2 <= R^2.
@@ -238,6 +255,8 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
       ++result.background_pixels;
     else if(colour[3 * k] == 0.f && colour[3 * k + 1] == 0.f && colour[3 * k + 2] == 0.f)
       ++result.back_pixels;
+    else if(colour[3 * k] == grey && colour[3 * k + 1] == grey && colour[3 * k + 2] == grey)
+      ++result.unoriented_pixels;
     else
       ++result.front_pixels;
   }

@@ -22,9 +22,10 @@
 //     whose vertices lie on the test sphere (centre 0.3,-0.2,0.5, radius 1.5).
 //   orient_points_check png PICTURE W H [--min-front F] [--max-front F]
 //                                        [--min-back F] [--max-back F]
+//                                        [--min-grey F] [--max-grey F]
 //     PICTURE decodes (libpng) to W x H pixels; of its non-white pixels the
-//     fraction that is warm (front-facing) and black (back-facing) are
-//     within the bounds; at least 5 % of the pixels are not background.
+//     fractions that are warm (front-facing), black (back-facing) and grey
+//     (unoriented) are within the bounds; at least 5 % of the pixels are not background.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -289,7 +290,7 @@ int check_png(int argc, char** argv)
   if(argc < 5)
     return fail("png PICTURE W H [bounds]");
   const unsigned width = unsigned(std::atol(argv[3])), height = unsigned(std::atol(argv[4]));
-  double min_front = 0., max_front = 1., min_back = 0., max_back = 1.;
+  double min_front = 0., max_front = 1., min_back = 0., max_back = 1., min_grey = 0., max_grey = 1.;
   for(int i = 5; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -299,6 +300,8 @@ int check_png(int argc, char** argv)
     else if(a == "--max-front") max_front = v;
     else if(a == "--min-back") min_back = v;
     else if(a == "--max-back") max_back = v;
+    else if(a == "--min-grey") min_grey = v;
+    else if(a == "--max-grey") max_grey = v;
     else return fail("unknown option " + a);
   }
   png_image image;
@@ -313,7 +316,7 @@ int check_png(int argc, char** argv)
   if(image.width != width || image.height != height)
     return fail("picture is " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", expected " +
                 std::to_string(width) + "x" + std::to_string(height));
-  std::size_t covered = 0, front = 0, back = 0;
+  std::size_t covered = 0, front = 0, back = 0, grey = 0;
   for(std::size_t k = 0; k + 2 < pixels.size(); k += 3)
   {
     const int r = pixels[k], g = pixels[k + 1], b = pixels[k + 2];
@@ -324,6 +327,8 @@ int check_png(int argc, char** argv)
       ++back;
     else if(r > g && g > b && r > 40)
       ++front;
+    else if(std::abs(r - g) < 10 && std::abs(g - b) < 10 && r > 110 && r < 200)
+      ++grey;
   }
   const double total = double(width) * double(height);
   if(covered < 0.05 * total)
@@ -333,11 +338,15 @@ int check_png(int argc, char** argv)
   if(front_share < min_front || front_share > max_front)
     return fail("front-facing (warm) share " + std::to_string(front_share) + " not in [" +
                 std::to_string(min_front) + ", " + std::to_string(max_front) + "]");
+  const double grey_share = double(grey) / double(covered);
+  if(grey_share < min_grey || grey_share > max_grey)
+    return fail("unoriented (grey) share " + std::to_string(grey_share) + " not in [" + std::to_string(min_grey) +
+                ", " + std::to_string(max_grey) + "]");
   if(back_share < min_back || back_share > max_back)
     return fail("back-facing (black) share " + std::to_string(back_share) + " not in [" + std::to_string(min_back) +
                 ", " + std::to_string(max_back) + "]");
   std::cout << "OK: " << width << "x" << height << " PNG, " << covered << " covered pixels, front " << front_share
-            << ", back " << back_share << std::endl;
+            << ", back " << back_share << ", grey " << grey_share << std::endl;
   return 0;
 }
 

@@ -454,7 +454,9 @@ private:
   {
     stage_ = "reading INPUT";
     const Stopwatch watch;
+    bar_.start_untold("read");
     op::Input_points input = op::read_input(o_.input, chatter_);
+    bar_.finish();
     file_has_normals_ = input.has_normals;
     if(o_.normals == op::Normals::input && !file_has_normals_)
       throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)" +
@@ -487,6 +489,7 @@ private:
       return;
     stage_ = "thinning";
     const Stopwatch watch;
+    bar_.start_untold("thin");
     if(work_.size() < 25)
       throw op::Error("--remove-outliers and --simplify need at least 25 points with finite coordinates, INPUT has " +
                       std::to_string(work_.size()));
@@ -513,6 +516,7 @@ private:
               " removed by the grid of cell " + format_number(*o_.simplify_factor * spacing);
     }
     keep_only_work_and_non_finite();
+    bar_.finish();
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if(!o_.reconstruct.empty())
       check_reconstructible(positions(work_), "the set of points left by thinning");
@@ -697,7 +701,9 @@ private:
                                                 }),
                           file_points_.end());
     const std::string extension = op::internal::lower_extension(o_.output);
+    bar_.start_untold("write");
     write_points(output_temp_, extension, file_points_, o_.ascii);
+    bar_.finish();
     staged_.commit(o_.output);
     log_.stage("write", watch.seconds(),
                o_.output + ": " +
@@ -729,7 +735,9 @@ private:
     settings.height = o_.height;
     settings.view = o_.view;
     settings.up = o_.up;
+    bar_.start_untold("render");
     const op::Render_result r = op::render_points(positions, normals, splat_radii(positions), settings, picture_temp_);
+    bar_.finish();
     staged_.commit(o_.render);
     char text[320];
     const double covered = std::max<double>(1., double(r.front_pixels + r.back_pixels + r.unoriented_pixels));
@@ -759,9 +767,11 @@ private:
       oriented, 6, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>()));
     CGAL::Surface_mesh<Point> mesh;
     chatter_.str("");
-    if(!poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
-                               CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing) ||
-       mesh.number_of_faces() == 0)
+    bar_.start_untold("reconstruct");
+    const bool reconstructed = poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
+                                                      CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing);
+    bar_.finish();
+    if(!reconstructed || mesh.number_of_faces() == 0)
     {
       const std::string why = first_line(chatter_.str());
       throw op::Error("Poisson reconstruction failed" + (why.empty() ? std::string() : ": " + why));

@@ -1,7 +1,9 @@
 // Progress bar of the orient_points example, fed by the `callback` named
 // parameter of CGAL's functions (progress in [0, 1], possibly from several
-// threads). It appears only on a terminal and only once a stage has taken
-// more than half a second, and is erased when the stage ends.
+// threads); for the stages whose CGAL function reports nothing (reading,
+// Poisson), a line with the elapsed time that a thread refreshes. It appears
+// only on a terminal and only once a stage has taken more than half a
+// second, and is erased when the stage ends.
 
 #ifndef ORIENT_POINTS_PROGRESS_H
 #define ORIENT_POINTS_PROGRESS_H
@@ -11,7 +13,9 @@
 #include <cstdio>
 #include <mutex>
 #include <ostream>
+#include <condition_variable>
 #include <string>
+#include <thread>
 
 #include <unistd.h>
 
@@ -22,12 +26,37 @@ class Progress_bar
 public:
   Progress_bar(std::ostream& os, bool wanted) : os_(os), enabled_(wanted && ::isatty(STDERR_FILENO) == 1) {}
 
+  ~Progress_bar() { finish(); }
+
+  /// A stage that calls update().
   void start(const std::string& label)
   {
     std::lock_guard<std::mutex> lock(mutex_);
     label_ = label;
     start_ = last_ = Clock::now();
     shown_ = false;
+  }
+
+  /// A stage that cannot tell how far it is: the elapsed time, refreshed.
+  void start_untold(const std::string& label)
+  {
+    start(label);
+    if(!enabled_)
+      return;
+    stop_ = false;
+    ticker_ = std::thread([this] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      while(!ticked_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; }))
+      {
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+        if(elapsed < 0.5)
+          continue;
+        shown_ = true;
+        char line[128];
+        std::snprintf(line, sizeof(line), "\r%-11s [%s] %.1f s ", label_.c_str(), "working...", elapsed);
+        os_ << line << std::flush;
+      }
+    });
   }
 
   void update(double fraction)
@@ -52,6 +81,15 @@ public:
 
   void finish()
   {
+    if(ticker_.joinable())
+    {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+      }
+      ticked_.notify_all();
+      ticker_.join();
+    }
     std::lock_guard<std::mutex> lock(mutex_);
     if(shown_)
       os_ << "\r" << std::string(64, ' ') << "\r" << std::flush;
@@ -66,6 +104,9 @@ private:
   std::string label_;
   Clock::time_point start_ = Clock::now(), last_ = Clock::now();
   bool shown_ = false;
+  std::thread ticker_;
+  std::condition_variable ticked_;
+  bool stop_ = false;
 };
 
 } // namespace orient_points

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Demo: orients the normals of a real scan (CGAL's kitten.xyz, 5210 points)
 # with the paper's method and with CGAL's minimum spanning tree, and writes
-# for each the oriented points, a Poisson mesh and a picture into demo_output/.
+# for each the oriented points, a Poisson mesh and a picture into demo_output/;
+# then the same two on CGAL's building scan, where they differ (pictures).
 # Usage: scripts/demo.sh [build folder, default: build]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,9 +35,17 @@ echo "== unoriented jet normals, for comparison (--method none)"
 "$tool" "$scan" -o "$out/kitten_unoriented.ply" --method none \
   --render "$out/kitten_unoriented.png"
 
+# A scan where the two orienters differ: CGAL's building scan (100,000 points), pictures only.
+building="$data/points_3/building.ply"
+for method in contraction-visibility mst; do
+  echo "== building.ply, $method"
+  "$tool" "$building" -o "$out/building_${method//-/_}.ply" --method "$method" --view 1,1,1 \
+    --render "$out/building_${method//-/_}.png"
+done
+
 echo
 echo "Results in $(pwd)/$out:"
-for f in "$out"/kitten_*; do
+for f in "$out"/kitten_* "$out"/building_*; do
   echo "  $f"
 done
 echo "Pictures: orange = normal towards the eye, black = normal away from it (wrong on a closed surface)."

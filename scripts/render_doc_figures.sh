@@ -19,6 +19,12 @@ mkdir -p "$work" doc/images
 "$tool" "$scan" -o "$work/unoriented.ply" --method none --quiet --render doc/images/kitten_unoriented.png
 "$tool" "$scan" -o "$work/cv.ply" --quiet --render doc/images/kitten_contraction_visibility.png
 "$tool" "$scan" -o "$work/mst.ply" --method mst --quiet --render doc/images/kitten_mst.png
+# Figure "building": a scan where the two orienters differ (CGAL's building.ply, jet normals).
+building="$build/cgal_data/data/points_3/building.ply"
+for method in contraction-visibility mst; do
+  "$tool" "$building" -o "$work/building.ply" --method "$method" --quiet --view 1,1,1 --size 400x400 \
+    --render "doc/images/building_${method//-/_}.png"
+done
 # The package description's picture.
 "$tool" "$scan" -o "$work/cv.ply" --quiet --size 260x260 --render doc/images/kitten_contraction_visibility_small.png
 

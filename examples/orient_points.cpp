@@ -23,6 +23,9 @@
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/jet_estimate_normals.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/orient_by_contraction_visibility.h>
 #include <CGAL/pca_estimate_normals.h>
@@ -96,6 +99,13 @@ std::string format_number(double v)
   std::ostringstream os;
   os << v;
   return os.str();
+}
+
+std::string format_fixed(double v)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2f", v);
+  return buffer;
 }
 
 std::string format_seconds(double s)
@@ -270,6 +280,51 @@ std::vector<double> splat_radii(const std::vector<op::Vec3>& points)
   return radii;
 }
 
+/// Keeps the faces of `mesh` whose centroid lies within `reach` of a point
+/// of `points`: Poisson closes every surface, and where there are no points
+/// (an open scan's far side, outliers) it balloons. The kept faces are
+/// rebuilt into a manifold mesh (a vertex where two kept fans touch is
+/// duplicated). Returns the number of faces removed and, in
+/// `mean_distance`, the mean distance of the kept mesh's vertices to the points.
+std::size_t trim_far_faces(CGAL::Surface_mesh<Point>& mesh, const std::vector<Point>& points, double reach,
+                           double& mean_distance)
+{
+  typedef CGAL::Search_traits_3<Kernel> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  Search::Tree tree(points.begin(), points.end());
+  tree.build();
+  const auto nearest_distance = [&tree](const Point& p) {
+    Search search(tree, p, 1);
+    return std::sqrt(search.begin()->second);
+  };
+  std::vector<Point> soup_points(mesh.points().begin(), mesh.points().end());
+  std::vector<std::vector<std::size_t>> soup_faces;
+  std::size_t removed = 0;
+  for(const auto f : mesh.faces())
+  {
+    std::vector<std::size_t> face;
+    for(const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      face.push_back(std::size_t(v));
+    if(reach > 0. && nearest_distance(CGAL::centroid(soup_points[face[0]], soup_points[face[1]],
+                                                      soup_points[face[2]])) > reach)
+      ++removed;
+    else
+      soup_faces.push_back(std::move(face));
+  }
+  if(removed > 0)
+  {
+    mesh.clear();
+    CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(soup_points, soup_faces);
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(soup_points, soup_faces);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup_points, soup_faces, mesh);
+  }
+  double sum = 0.;
+  for(const auto v : mesh.vertices())
+    sum += nearest_distance(mesh.point(v));
+  mean_distance = mesh.number_of_vertices() > 0 ? sum / double(mesh.number_of_vertices()) : 0.;
+  return removed;
+}
+
 std::vector<Point> positions(const std::vector<Entry>& entries)
 {
   std::vector<Point> points;
@@ -352,19 +407,20 @@ std::size_t mst_orient_each_piece(std::vector<Entry>& entries, unsigned k, std::
   return count;
 }
 
-/// CGAL::poisson_surface_reconstruction_delaunay() of CGAL 5.5 with its
-/// default parameters, plus the check it lacks: when the surface mesher
-/// finds no facet, CGAL's facets_in_complex_2_to_triangle_mesh() reads an
-/// empty set and crashes; here the reconstruction fails instead.
+/// CGAL::poisson_surface_reconstruction_delaunay() of CGAL 5.5, its
+/// approximation distance `sm_distance` (times `spacing`) a parameter, plus
+/// the check it lacks: when the surface mesher finds no facet, CGAL's
+/// facets_in_complex_2_to_triangle_mesh() reads an empty set and crashes;
+/// here the reconstruction fails instead.
 template <typename PointRange, typename PointMap, typename NormalMap>
 bool poisson_reconstruction(const PointRange& points, PointMap point_map, NormalMap normal_map,
-                            CGAL::Surface_mesh<Point>& mesh, double spacing)
+                            CGAL::Surface_mesh<Point>& mesh, double spacing, double sm_distance)
 {
   typedef CGAL::Poisson_reconstruction_function<Kernel> Function;
   typedef CGAL::Surface_mesher::Surface_mesh_default_triangulation_3_generator<Kernel>::Type Triangulation;
   typedef CGAL::Surface_mesh_complex_2_in_triangulation_3<Triangulation> C2t3;
   typedef CGAL::Implicit_surface_3<Kernel, Function> Surface;
-  const double sm_angle = 20., sm_radius = 30., sm_distance = 0.375; // CGAL's defaults
+  const double sm_angle = 20., sm_radius = 30.; // CGAL's defaults
 
   Function function(points.begin(), points.end(), point_map, normal_map);
   if(!function.compute_implicit_function())
@@ -769,18 +825,29 @@ private:
     chatter_.str("");
     bar_.start_untold("reconstruct");
     const bool reconstructed = poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
-                                                      CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing);
-    bar_.finish();
+                                                      CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing,
+                                                      o_.mesh_resolution);
     if(!reconstructed || mesh.number_of_faces() == 0)
     {
       const std::string why = first_line(chatter_.str());
       throw op::Error("Poisson reconstruction failed" + (why.empty() ? std::string() : ": " + why));
     }
+    double mean_distance = 0.;
+    const std::size_t trimmed = trim_far_faces(mesh, oriented_positions, o_.trim * spacing, mean_distance);
+    bar_.finish();
+    if(mesh.number_of_faces() == 0)
+      throw op::Error("no face of the Poisson surface lies within --trim " + format_number(o_.trim) +
+                      " x the average spacing of the points");
     write_mesh(mesh_temp_, op::internal::lower_extension(o_.reconstruct), mesh, o_.ascii);
     staged_.commit(o_.reconstruct);
     log_.stage("reconstruct", watch.seconds(),
                o_.reconstruct + ": Poisson, " + std::to_string(mesh.number_of_vertices()) + " vertices, " +
-                 std::to_string(mesh.number_of_faces()) + " faces (average spacing " + std::to_string(spacing) + ")");
+                 std::to_string(mesh.number_of_faces()) + " faces, " +
+                 (o_.trim > 0. ? std::to_string(trimmed) + " removed farther than " + format_number(o_.trim) +
+                                   " S from the points"
+                               : std::string("untrimmed")) +
+                 "; its vertices lie " + format_fixed(mean_distance / spacing) +
+                 " S from the points on average (S, the average spacing, " + format_number(spacing) + ")");
   }
 
   /// The oriented points with their normals, in INPUT's order.

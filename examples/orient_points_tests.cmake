@@ -28,7 +28,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # The orienter's parameters.
     confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
     # Poisson and picture.
-    reconstruct_off reconstruct_ply reconstruct_obj failed_reconstruction_keeps_output render render_back_facing
+    reconstruct_off reconstruct_ply reconstruct_obj trim_open_surface failed_reconstruction_keeps_output render render_back_facing
     render_unoriented_grey render_up_guessed
     # stderr.
     summary quiet quiet_keeps_unoriented_note help
@@ -42,7 +42,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
     error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_normals_unknown error_method_unknown error_mst_option_with_cv
     error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
-    error_mesh_extension error_picture_extension error_confidence_xyz error_confidence_mst error_same_target
+    error_trim_negative error_mesh_resolution_zero error_trim_without_reconstruct error_mesh_extension error_picture_extension error_confidence_xyz error_confidence_mst error_same_target
     error_output_is_input error_output_is_input_by_another_path error_mesh_is_input
     error_too_few_points_for_jet error_too_few_points_to_reconstruct error_points_all_equal
     error_points_on_a_line error_coplanar_reconstruct)
@@ -325,6 +325,20 @@ elseif(CASE MATCHES "^reconstruct_")
                   CHECK_ARGS mesh "${WORK}/mesh.${ext}" --min-faces 200)
   expect_no_temporaries()
 
+elseif(CASE STREQUAL "trim_open_surface")
+  # Poisson closes a hemisphere by a balloon; trimming leaves the part near the points, open. --trim 0 keeps the balloon.
+  sphere(half.xyz 3000 --hemisphere)
+  tool_then_check(TOOL_ARGS "${WORK}/half.xyz" -o "${OUT}" --reconstruct "${MESH}" --mesh-resolution 0.3
+                  CHECK_ARGS mesh "${MESH}" --open --min-faces 300)
+  if(NOT err MATCHES "reconstruct +[0-9.]+ s [^\n]* faces, [1-9][0-9]* removed farther than 3 S from the points")
+    message(FATAL_ERROR "stderr does not report the faces trimmed:\n${err}")
+  endif()
+  tool_then_check(TOOL_ARGS "${WORK}/half.xyz" -o "${OUT}" --reconstruct "${MESH}" --mesh-resolution 0.3 --trim 0
+                  CHECK_ARGS mesh "${MESH}" --any-shape --min-faces 300)
+  if(NOT err MATCHES "faces, untrimmed;")
+    message(FATAL_ERROR "stderr does not say the surface is untrimmed:\n${err}")
+  endif()
+
 elseif(CASE STREQUAL "failed_reconstruction_keeps_output")
   # Half the normals are 0 0 0: 8 oriented points are too few for Poisson. That is found after OUTPUT
   # was written: OUTPUT and the picture are kept, the error line says so, no MESH is created.
@@ -423,7 +437,7 @@ elseif(CASE STREQUAL "help")
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "--help exited with ${rc}")
   endif()
-  foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --render --size --view --up --quiet --remove-outliers --simplify
+  foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --mesh-resolution --trim --render --size --view --up --quiet --remove-outliers --simplify
                  --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file
                  --hpr-exponent --attraction-weight --contraction-weight --confidence-scales --mst-neighbors --help)
     string(FIND "${out}" "  ${option} " at)
@@ -613,6 +627,15 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "size_without_render")
     set(args "${IN}" -o "${OUT}" --size 100x100)
     set(expect "need --render")
+  elseif(name STREQUAL "trim_negative")
+    set(args "${IN}" ${targets} --trim -1)
+    set(expect "--trim must not be negative")
+  elseif(name STREQUAL "mesh_resolution_zero")
+    set(args "${IN}" ${targets} --mesh-resolution 0)
+    set(expect "--mesh-resolution must be positive")
+  elseif(name STREQUAL "trim_without_reconstruct")
+    set(args "${IN}" -o "${OUT}" --trim 2)
+    set(expect "--mesh-resolution and --trim need --reconstruct")
   elseif(name STREQUAL "mesh_extension")
     set(args "${IN}" -o "${OUT}" --reconstruct "${WORK}/mesh.stl" --render "${PIC}")
     set(expect "must end in .off, .ply or .obj")

@@ -59,6 +59,8 @@ struct Options
   bool confidence = false;
   bool drop_unoriented = false;
   std::string reconstruct;
+  double mesh_resolution = 0.15; // CGAL's Poisson mesher's approximation distance, times the average spacing
+  double trim = 3.;              // faces farther from the points, in average spacings, are removed; 0: off
   std::string render;
   int width = 800;
   int height = 800;
@@ -99,6 +101,14 @@ Output:
                              the normal 0 0 0 (stderr says how many)
   --reconstruct MESH         Poisson surface reconstruction of the oriented
                              points to MESH (.off, .ply or .obj)
+  --mesh-resolution F        the surface mesher's approximation distance,
+                             F times the average spacing S of the points:
+                             smaller is finer (default 0.15; CGAL's own
+                             0.375 gives about a third of the vertices)
+  --trim T                   remove the faces of the Poisson surface farther
+                             than T S from the points (its balloon over an
+                             open scan's far side; default 3; 0: keep the
+                             closed surface)
   --render PICTURE.png       splat the points: normal towards the eye lit in
                              orange, away from the eye in black (wrong on a
                              closed surface seen from outside, not on an
@@ -261,6 +271,7 @@ inline Options parse_options(int argc, char** argv)
   bool given_viewpoints = false, given_neighbors = false, given_mst_neighbors = false;
   bool given_size = false, given_view = false, given_up = false, given_ascii = false;
   bool given_normal_neighbors = false, given_weights = false, given_solved_points = false;
+  bool given_mesh_options = false;
   std::vector<std::string> positional;
 
   for(int i = 1; i < argc; ++i)
@@ -407,6 +418,14 @@ inline Options parse_options(int argc, char** argv)
     else if(name == "--quiet" || name == "-q") { flag(); o.quiet = true; }
     else if(name == "--reconstruct")
       o.reconstruct = next();
+    else if(name == "--mesh-resolution" || name == "--trim")
+    {
+      const double v = parse_double(name, next());
+      if(name == "--trim" ? !(v >= 0.) : !(v > 0.))
+        throw Error(name + (name == "--trim" ? " must not be negative" : " must be positive"));
+      (name == "--trim" ? o.trim : o.mesh_resolution) = v;
+      given_mesh_options = true;
+    }
     else if(name == "--render")
       o.render = next();
     else if(name == "--size")
@@ -449,6 +468,8 @@ inline Options parse_options(int argc, char** argv)
   if(given_ascii && out_ext != "ply" && lower_extension(o.reconstruct) != "ply")
     throw Error("--ascii applies to .ply files only");
 
+  if(o.reconstruct.empty() && given_mesh_options)
+    throw Error("--mesh-resolution and --trim need --reconstruct");
   if(!o.reconstruct.empty())
   {
     const std::string e = lower_extension(o.reconstruct);

@@ -17,9 +17,10 @@
 //     Every property of REFERENCE's points but the coordinates and normals
 //     (PLY properties such as colours and labels) is in OUTPUT with the same
 //     type and, point by point, the same values.
-//   orient_points_check mesh MESH [--min-faces N]
-//     MESH is a closed triangle mesh with at least N faces (default 100)
-//     whose vertices lie on the test sphere (centre 0.3,-0.2,0.5, radius 1.5).
+//   orient_points_check mesh MESH [--min-faces N] [--open] [--any-shape]
+//     MESH is a closed (with --open: an open) triangle mesh with at least N
+//     faces (default 100) whose vertices lie on the test sphere (centre
+//     0.3,-0.2,0.5, radius 1.5; not checked with --any-shape).
 //   orient_points_check png PICTURE W H [--min-front F] [--max-front F]
 //                                        [--min-back F] [--max-back F]
 //                                        [--min-grey F] [--max-grey F]
@@ -251,12 +252,15 @@ int check_points(int argc, char** argv)
 int check_mesh(int argc, char** argv)
 {
   if(argc < 3)
-    return fail("mesh MESH [--min-faces N]");
+    return fail("mesh MESH [--min-faces N] [--open] [--any-shape]");
   std::size_t min_faces = 100;
+  bool open = false, any_shape = false;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
     if(a == "--min-faces" && i + 1 < argc) min_faces = std::size_t(std::atol(argv[++i]));
+    else if(a == "--open") open = true;
+    else if(a == "--any-shape") any_shape = true;
     else return fail("unknown option " + a);
   }
   CGAL::Surface_mesh<Point> mesh;
@@ -267,8 +271,8 @@ int check_mesh(int argc, char** argv)
                 std::to_string(min_faces));
   if(!CGAL::is_triangle_mesh(mesh))
     return fail("mesh is not a triangle mesh");
-  if(!CGAL::is_closed(mesh))
-    return fail("mesh is not closed");
+  if(CGAL::is_closed(mesh) == open)
+    return fail(open ? "mesh is closed" : "mesh is not closed");
   double sum = 0., worst = 0.;
   for(auto v : mesh.vertices())
   {
@@ -277,10 +281,10 @@ int check_mesh(int argc, char** argv)
     worst = std::max(worst, std::abs(r - sphere_radius));
   }
   const double mean = sum / double(mesh.number_of_vertices());
-  if(std::abs(mean - sphere_radius) > 0.03 * sphere_radius || worst > 0.1 * sphere_radius)
+  if(!any_shape && (std::abs(mean - sphere_radius) > 0.03 * sphere_radius || worst > 0.1 * sphere_radius))
     return fail("vertices are not on the sphere: mean radius " + std::to_string(mean) + ", worst deviation " +
                 std::to_string(worst));
-  std::cout << "OK: closed mesh, " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
+  std::cout << "OK: " << (open ? "open" : "closed") << " mesh, " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
             << " faces, mean radius " << mean << ", worst deviation " << worst << std::endl;
   return 0;
 }

@@ -5,6 +5,7 @@
 //   orient_points_make_sphere OUT N [--normals none|outward|inward|random]
 //                             [--zero-normal-every M] [--nan-every M]
 //                             [--seed S] [--ascii] [--colours] [--label]
+//                             [--hemisphere]
 //
 // The sphere has centre (0.3, -0.2, 0.5) and radius 1.5, so the tool's
 // normalization is exercised. --zero-normal-every M gives every M-th point
@@ -12,7 +13,8 @@
 // coordinates. Points 0, M, 2M... counting from M-1. --colours adds the
 // colours red, green, blue (uchar PLY properties; in a text file three
 // columns after x y z), --label an int label (a PLY property; in a text file
-// one column), both from the point's index.
+// one column), both from the point's index. --hemisphere samples only the
+// half above the centre (z > 0.5): an open surface.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -35,7 +37,7 @@ int main(int argc, char** argv)
   if(argc < 3)
   {
     std::cerr << "usage: " << argv[0] << " OUT N [--normals none|outward|inward|random] "
-              << "[--zero-normal-every M] [--nan-every M] [--seed S] [--ascii] [--colours] [--label]\n";
+              << "[--zero-normal-every M] [--nan-every M] [--seed S] [--ascii] [--colours] [--label] [--hemisphere]\n";
     return 2;
   }
   const std::string out = argv[1];
@@ -43,7 +45,7 @@ int main(int argc, char** argv)
   std::string normals = "none";
   long zero_every = 0, nan_every = 0;
   unsigned seed = 7;
-  bool ascii = false, colours = false, label = false;
+  bool ascii = false, colours = false, label = false, hemisphere = false;
   for(int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -54,6 +56,7 @@ int main(int argc, char** argv)
     else if(a == "--ascii") ascii = true;
     else if(a == "--colours") colours = true;
     else if(a == "--label") label = true;
+    else if(a == "--hemisphere") hemisphere = true;
     else
     {
       std::cerr << "make_sphere: unknown argument " << a << "\n";
@@ -82,7 +85,7 @@ int main(int argc, char** argv)
   for(long i = 0; i < count; ++i)
   {
     // Uniform on the sphere: z uniform in [-1, 1], angle uniform.
-    const double z = random.get_double(-1., 1.), phi = random.get_double(0., 2. * M_PI);
+    const double z = random.get_double(hemisphere ? 0. : -1., 1.), phi = random.get_double(0., 2. * M_PI);
     const double s = std::sqrt(std::max(0., 1. - z * z));
     const Vector u(s * std::cos(phi), s * std::sin(phi), z);
     Point p = CGAL::ORIGIN + centre + radius * u;

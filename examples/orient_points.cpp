@@ -641,6 +641,9 @@ private:
   {
     stage_ = "orienting normals";
     const Stopwatch watch;
+    const std::size_t without_normal = std::size_t(std::count_if(
+      work_.begin(), work_.end(), [](const Entry& e) { return !usable_normal(std::get<1>(e)); }));
+    const std::size_t non_finite = non_finite_.size();
     const std::string text = o_.method == op::Method::contraction_visibility ? orient_by_contraction_visibility()
                                                                               : orient_otherwise();
     for(std::size_t i = 0; i < work_.size(); ++i)
@@ -659,10 +662,22 @@ private:
                text + ": " + std::to_string(oriented_) + (o_.method == op::Method::none ? " kept, " : " oriented, ") +
                  std::to_string(unoriented) + " unoriented");
     if(unoriented > 0)
+    {
+      // Why, for each cause that applies.
+      std::string causes;
+      const auto cause = [&causes](std::size_t count, const std::string& why) {
+        if(count > 0)
+          causes += (causes.empty() ? "" : ", ") + std::to_string(count) + " " + why;
+      };
+      cause(non_finite, "with non-finite coordinates");
+      cause(without_normal, "with a zero or non-finite normal");
+      cause(unoriented > non_finite + without_normal ? unoriented - non_finite - without_normal : 0,
+            "that the method left unoriented");
       log_.warning(std::to_string(unoriented) + " point" + (unoriented > 1 ? "s" : "") +
-                   " could not be oriented (non-finite coordinates, zero or non-finite normal): " +
+                   " could not be oriented (" + causes + "): " +
                    (o_.drop_unoriented ? "left out of OUTPUT (--drop-unoriented)"
                                        : "written in place with the normal 0 0 0 (--drop-unoriented leaves them out)"));
+    }
   }
 
   /// Returns the orient stage's description.

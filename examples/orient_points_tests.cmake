@@ -241,7 +241,7 @@ elseif(CASE STREQUAL "normals_input" OR CASE STREQUAL "normals_input_drop")
     tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals input --drop-unoriented
                     CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --dropped)
   endif()
-  if(NOT err MATCHES "40 unoriented" OR NOT err MATCHES "40 points could not be oriented")
+  if(NOT err MATCHES "40 unoriented" OR NOT err MATCHES "40 points could not be oriented \\(40 with a zero or non-finite normal\\)")
     message(FATAL_ERROR "stderr does not report the 40 unoriented points:\n${err}")
   endif()
 
@@ -251,7 +251,8 @@ elseif(CASE STREQUAL "non_finite_points")
   sphere(sphere.ply 1500 --normals random --nan-every 50)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.ply" -o "${OUT}" --normals input --render "${PIC}"
                   CHECK_ARGS points "${WORK}/sphere.ply" "${OUT}")
-  if(NOT err MATCHES "30 with non-finite coordinates" OR NOT err MATCHES "30 unoriented")
+  if(NOT err MATCHES "30 with non-finite coordinates" OR NOT err MATCHES "30 unoriented" OR
+     NOT err MATCHES "30 points could not be oriented \\(30 with non-finite coordinates\\)")
     message(FATAL_ERROR "stderr does not report the 30 non-finite points:\n${err}")
   endif()
 

@@ -15,41 +15,29 @@
 // normal 0 0 0; --drop-unoriented leaves them out. They are never passed to
 // the reconstruction, and drawn in grey.
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/compute_average_spacing.h>
 #include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/jet_estimate_normals.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/mst_orient_normals.h>
 #include <CGAL/orient_by_contraction_visibility.h>
 #include <CGAL/pca_estimate_normals.h>
-#include <CGAL/poisson_surface_reconstruction.h>
-#include <CGAL/property_map.h>
 #include <CGAL/remove_outliers.h>
 
+#include "orient_points/mst_each_piece.h"
 #include "orient_points/options.h"
 #include "orient_points/progress.h"
 #include "orient_points/read_input.h"
+#include "orient_points/reconstruct.h"
 #include "orient_points/render.h"
 #include "orient_points/staged_files.h"
-
-#include <boost/iterator/counting_iterator.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <functional>
-#include <iterator>
-#include <numeric>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -65,11 +53,10 @@ using op::Point;
 using op::Vector;
 using op::Entry;
 using op::check_input_file;
-using op::internal::affine_dimension;
 using op::internal::first_line;
 using op::internal::one_line;
-typedef CGAL::Nth_of_tuple_property_map<0, Entry> Point_map;
-typedef CGAL::Nth_of_tuple_property_map<1, Entry> Normal_map;
+using op::Point_map;
+using op::Normal_map;
 
 typedef CGAL::Parallel_if_available_tag Concurrency;
 
@@ -204,32 +191,6 @@ void with_optional_parameters(const NP& np, const op::Options& o, const std::vec
     with_scanners(np);
 }
 
-template <typename Mesh>
-void write_mesh(const std::string& path, const std::string& extension, const Mesh& mesh, bool ascii)
-{
-  std::ofstream os(path, std::ios::binary);
-  bool ok = bool(os);
-  if(ok)
-  {
-    if(extension == "off")
-      ok = CGAL::IO::write_OFF(os, mesh, CGAL::parameters::stream_precision(17));
-    else if(extension == "obj")
-      ok = CGAL::IO::write_OBJ(os, mesh, CGAL::parameters::stream_precision(17));
-    else
-    {
-      if(ascii)
-        CGAL::IO::set_ascii_mode(os);
-      else
-        CGAL::IO::set_binary_mode(os);
-      ok = CGAL::IO::write_PLY(os, mesh, CGAL::parameters::stream_precision(17));
-    }
-    os.close();
-    ok = ok && bool(os);
-  }
-  if(!ok)
-    throw op::Error("cannot write MESH: " + std::string(std::strerror(errno)));
-}
-
 /// Writes `points` (INPUT as read, with the oriented normals) with every
 /// property to a PLY file; to .xyz and .pwn files, points and normals only.
 void write_points(const std::string& path, const std::string& extension, const op::Point_set& points, bool ascii)
@@ -253,205 +214,6 @@ void write_points(const std::string& path, const std::string& extension, const o
   }
   if(!ok)
     throw op::Error("cannot write OUTPUT: " + std::string(std::strerror(errno)));
-}
-
-/// Splat radius of each point: 0.8 times the distance to its 6th nearest
-/// neighbour, so that discs close the gaps of uneven samplings too.
-std::vector<double> splat_radii(const std::vector<op::Vec3>& points)
-{
-  typedef CGAL::Search_traits_3<Kernel> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  std::vector<Point> cgal_points;
-  cgal_points.reserve(points.size());
-  for(const op::Vec3& p : points)
-    cgal_points.emplace_back(p[0], p[1], p[2]);
-  Search::Tree tree(cgal_points.begin(), cgal_points.end());
-  tree.build();
-  std::vector<double> radii(points.size(), 0.);
-  const unsigned k = 7; // the point itself and 6 neighbours
-  for(std::size_t i = 0; i < cgal_points.size(); ++i)
-  {
-    Search search(tree, cgal_points[i], k);
-    double farthest = 0.;
-    for(const auto& neighbour : search)
-      farthest = std::max(farthest, neighbour.second);
-    radii[i] = 0.8 * std::sqrt(farthest);
-  }
-  return radii;
-}
-
-/// Keeps the faces of `mesh` whose centroid lies within `reach` of a point
-/// of `points`: Poisson closes every surface, and where there are no points
-/// (an open scan's far side, outliers) it balloons. The kept faces are
-/// rebuilt into a manifold mesh (a vertex where two kept fans touch is
-/// duplicated). Returns the number of faces removed and, in
-/// `mean_distance`, the mean distance of the kept mesh's vertices to the points.
-std::size_t trim_far_faces(CGAL::Surface_mesh<Point>& mesh, const std::vector<Point>& points, double reach,
-                           double& mean_distance)
-{
-  typedef CGAL::Search_traits_3<Kernel> Traits;
-  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
-  Search::Tree tree(points.begin(), points.end());
-  tree.build();
-  const auto nearest_distance = [&tree](const Point& p) {
-    Search search(tree, p, 1);
-    return std::sqrt(search.begin()->second);
-  };
-  std::vector<Point> soup_points(mesh.points().begin(), mesh.points().end());
-  std::vector<std::vector<std::size_t>> soup_faces;
-  std::size_t removed = 0;
-  for(const auto f : mesh.faces())
-  {
-    std::vector<std::size_t> face;
-    for(const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      face.push_back(std::size_t(v));
-    if(reach > 0. && nearest_distance(CGAL::centroid(soup_points[face[0]], soup_points[face[1]],
-                                                      soup_points[face[2]])) > reach)
-      ++removed;
-    else
-      soup_faces.push_back(std::move(face));
-  }
-  if(removed > 0)
-  {
-    mesh.clear();
-    CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(soup_points, soup_faces);
-    CGAL::Polygon_mesh_processing::orient_polygon_soup(soup_points, soup_faces);
-    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup_points, soup_faces, mesh);
-  }
-  double sum = 0.;
-  for(const auto v : mesh.vertices())
-    sum += nearest_distance(mesh.point(v));
-  mean_distance = mesh.number_of_vertices() > 0 ? sum / double(mesh.number_of_vertices()) : 0.;
-  return removed;
-}
-
-std::vector<Point> positions(const std::vector<Entry>& entries)
-{
-  std::vector<Point> points;
-  points.reserve(entries.size());
-  for(const Entry& e : entries)
-    points.push_back(std::get<0>(e));
-  return points;
-}
-
-/// The connected pieces of the graph linking each point to its k nearest
-/// neighbours: the piece of each entry, named by one of its entries.
-std::vector<std::size_t> neighbour_pieces(const std::vector<Entry>& entries, unsigned k)
-{
-  typedef CGAL::Orient_by_contraction_visibility::internal::Point_index_search Search;
-  const std::vector<Point> points = positions(entries);
-  const Search::Point_of_index point_of_index = CGAL::make_property_map(std::as_const(points));
-  Search::Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(points.size()),
-                    Search::Tree::Splitter(), Search::Traits(point_of_index));
-  tree.build();
-  // Union-find over the points, with path halving.
-  std::vector<std::size_t> parent(points.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  const auto root = [&parent](std::size_t i) {
-    while(parent[i] != i)
-      i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for(std::size_t i = 0; i < points.size(); ++i)
-  {
-    Search::Knn_search search(tree, points[i], k + 1, 0, true, Search::Distance(point_of_index));
-    for(const auto& neighbour : search)
-      parent[root(neighbour.first)] = root(i);
-  }
-  std::vector<std::size_t> piece(points.size());
-  for(std::size_t i = 0; i < points.size(); ++i)
-    piece[i] = root(i);
-  return piece;
-}
-
-/// CGAL::mst_orient_normals() alone orients only the part of its neighbour
-/// graph that holds its seed, the highest point. Here each connected piece of
-/// the k-nearest-neighbour graph gets its own calls, on what is left of it
-/// until all of it is oriented (the tree's graph keeps fewer edges than the
-/// pieces'), as users of mst_orient_normals do by hand. Returns the number of
-/// points oriented, which `entries` then begin with, and the number of pieces.
-std::size_t mst_orient_each_piece(std::vector<Entry>& entries, unsigned k, std::size_t& number_of_pieces)
-{
-  const std::vector<std::size_t> piece = neighbour_pieces(entries, k);
-  std::vector<std::vector<Entry>> pieces;
-  std::vector<std::size_t> index_of_piece(entries.size(), std::size_t(-1));
-  for(std::size_t i = 0; i < entries.size(); ++i)
-  {
-    std::size_t& index = index_of_piece[piece[i]];
-    if(index == std::size_t(-1))
-    {
-      index = pieces.size();
-      pieces.emplace_back();
-    }
-    pieces[index].push_back(std::move(entries[i]));
-  }
-  number_of_pieces = pieces.size();
-  std::vector<Entry> oriented, unoriented;
-  oriented.reserve(entries.size());
-  for(std::vector<Entry>& rest : pieces)
-    while(!rest.empty())
-    {
-      const auto first_unoriented =
-        CGAL::mst_orient_normals(rest, k, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
-      if(first_unoriented == rest.begin())
-      {
-        std::move(rest.begin(), rest.end(), std::back_inserter(unoriented));
-        break;
-      }
-      std::move(rest.begin(), first_unoriented, std::back_inserter(oriented));
-      rest.erase(rest.begin(), first_unoriented);
-    }
-  const std::size_t count = oriented.size();
-  std::move(unoriented.begin(), unoriented.end(), std::back_inserter(oriented));
-  entries = std::move(oriented);
-  return count;
-}
-
-/// CGAL::poisson_surface_reconstruction_delaunay() of CGAL 5.5, its
-/// approximation distance `sm_distance` (times `spacing`) a parameter, plus
-/// the check it lacks: when the surface mesher finds no facet, CGAL's
-/// facets_in_complex_2_to_triangle_mesh() reads an empty set and crashes;
-/// here the reconstruction fails instead.
-template <typename PointRange, typename PointMap, typename NormalMap>
-bool poisson_reconstruction(const PointRange& points, PointMap point_map, NormalMap normal_map,
-                            CGAL::Surface_mesh<Point>& mesh, double spacing, double sm_distance)
-{
-  typedef CGAL::Poisson_reconstruction_function<Kernel> Function;
-  typedef CGAL::Surface_mesher::Surface_mesh_default_triangulation_3_generator<Kernel>::Type Triangulation;
-  typedef CGAL::Surface_mesh_complex_2_in_triangulation_3<Triangulation> C2t3;
-  typedef CGAL::Implicit_surface_3<Kernel, Function> Surface;
-  const double sm_angle = 20., sm_radius = 30.; // CGAL's defaults
-
-  Function function(points.begin(), points.end(), point_map, normal_map);
-  if(!function.compute_implicit_function())
-    return false;
-  const Point inner_point = function.get_inner_point();
-  const Kernel::Sphere_3 bounding_sphere = function.bounding_sphere();
-  const double radius = std::sqrt(bounding_sphere.squared_radius());
-  const double sm_sphere_radius = 5. * radius;
-  const double sm_dichotomy_error = sm_distance * spacing / 1000.;
-  const Surface surface(function, Kernel::Sphere_3(inner_point, sm_sphere_radius * sm_sphere_radius),
-                        sm_dichotomy_error / sm_sphere_radius);
-  const CGAL::Surface_mesh_default_criteria_3<Triangulation> criteria(sm_angle, sm_radius * spacing,
-                                                                      sm_distance * spacing);
-  Triangulation triangulation;
-  C2t3 c2t3(triangulation);
-  CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_with_boundary_tag());
-  if(triangulation.number_of_vertices() == 0 || c2t3.number_of_facets() == 0)
-    return false;
-  CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, mesh);
-  return true;
-}
-
-/// Fails unless `points` can go to Poisson: at least 10, around a volume
-/// (CGAL's Poisson solver crashes on a flat point set).
-void check_reconstructible(const std::vector<Point>& points, const std::string& which)
-{
-  if(points.size() < 10)
-    throw op::Error("Poisson reconstruction needs at least 10 points, " + which + " has " +
-                    std::to_string(points.size()));
-  if(affine_dimension(points) < 3)
-    throw op::Error(which + " is coplanar: Poisson reconstruction needs points around a volume");
 }
 
 /// One run of the tool. run() calls the stages in order; each prints its
@@ -528,7 +290,7 @@ private:
     work_ = std::move(input.finite);
     non_finite_ = std::move(input.non_finite);
     if(!o_.reconstruct.empty())
-      check_reconstructible(positions(work_), "INPUT");
+      op::check_reconstructible(op::positions(work_), "INPUT");
     log_.stage("read", watch.seconds(),
                std::to_string(size_) + " points " + (file_has_normals_ ? "with" : "without") + " normals from " +
                  o_.input +
@@ -575,7 +337,7 @@ private:
     bar_.finish();
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if(!o_.reconstruct.empty())
-      check_reconstructible(positions(work_), "the set of points left by thinning");
+      op::check_reconstructible(op::positions(work_), "the set of points left by thinning");
   }
 
   /// After points were left out of work_: INPUT's points are those of work_ and non_finite_,
@@ -727,7 +489,7 @@ private:
     if(oriented_ > 0)
     {
       std::vector<Entry> usable(std::make_move_iterator(work_.begin()), std::make_move_iterator(usable_end));
-      oriented_ = mst_orient_each_piece(usable, (unsigned int)o_.mst_neighbors, pieces);
+      oriented_ = op::mst_orient_each_piece(usable, (unsigned int)o_.mst_neighbors, pieces);
       std::move(usable.begin(), usable.end(), work_.begin());
     }
     return "mst, " + std::to_string(o_.mst_neighbors) + " neighbours, " + std::to_string(pieces) +
@@ -807,7 +569,7 @@ private:
     settings.view = o_.view;
     settings.up = o_.up;
     bar_.start_untold("render");
-    const op::Render_result r = op::render_points(positions, normals, splat_radii(positions), settings, picture_temp_);
+    const op::Render_result r = op::render_points(positions, normals, op::splat_radii(positions), settings, picture_temp_);
     bar_.finish();
     staged_.commit(o_.render);
     char text[320];
@@ -833,13 +595,13 @@ private:
     oriented_positions.reserve(oriented.size());
     for(const Pwn& pn : oriented)
       oriented_positions.push_back(pn.first);
-    check_reconstructible(oriented_positions, "the set of oriented points");
+    op::check_reconstructible(oriented_positions, "the set of oriented points");
     const double spacing = CGAL::compute_average_spacing<Concurrency>(
       oriented, 6, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>()));
     CGAL::Surface_mesh<Point> mesh;
     chatter_.str("");
     bar_.start_untold("reconstruct");
-    const bool reconstructed = poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
+    const bool reconstructed = op::poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
                                                       CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing,
                                                       o_.mesh_resolution);
     if(!reconstructed || mesh.number_of_faces() == 0)
@@ -848,12 +610,12 @@ private:
       throw op::Error("Poisson reconstruction failed" + (why.empty() ? std::string() : ": " + why));
     }
     double mean_distance = 0.;
-    const std::size_t trimmed = trim_far_faces(mesh, oriented_positions, o_.trim * spacing, mean_distance);
+    const std::size_t trimmed = op::trim_far_faces(mesh, oriented_positions, o_.trim * spacing, mean_distance);
     bar_.finish();
     if(mesh.number_of_faces() == 0)
       throw op::Error("no face of the Poisson surface lies within --trim " + format_number(o_.trim) +
                       " x the average spacing of the points");
-    write_mesh(mesh_temp_, op::internal::lower_extension(o_.reconstruct), mesh, o_.ascii);
+    op::write_mesh(mesh_temp_, op::internal::lower_extension(o_.reconstruct), mesh, o_.ascii);
     staged_.commit(o_.reconstruct);
     log_.stage("reconstruct", watch.seconds(),
                o_.reconstruct + ": Poisson, " + std::to_string(mesh.number_of_vertices()) + " vertices, " +

@@ -11,6 +11,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
 #include <CGAL/Point_set_3/IO.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -35,6 +36,17 @@ typedef Kernel::Vector_3 Vector;
 typedef std::tuple<Point, Vector, std::size_t, int> Entry;
 
 typedef CGAL::Point_set_3<Point, Vector> Point_set;
+typedef CGAL::Nth_of_tuple_property_map<0, Entry> Point_map;
+typedef CGAL::Nth_of_tuple_property_map<1, Entry> Normal_map;
+
+inline std::vector<Point> positions(const std::vector<Entry>& entries)
+{
+  std::vector<Point> points;
+  points.reserve(entries.size());
+  for(const Entry& e : entries)
+    points.push_back(std::get<0>(e));
+  return points;
+}
 
 /// The points of INPUT, split by whether their coordinates are finite; both
 /// lists in INPUT order, with the file's normal (or 0 0 0 when it has none,

@@ -11,6 +11,10 @@
 
 #include "options.h" // Error
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+
 #include <png.h>
 
 #include <algorithm>
@@ -130,6 +134,31 @@ inline void write_png(const std::string& path, int width, int height, const std:
 }
 
 } // namespace internal
+
+/// Splat radius of each point: 0.8 times the distance to its 6th nearest
+/// neighbour, so that discs close the gaps of uneven samplings too.
+inline std::vector<double> splat_radii(const std::vector<Vec3>& points)
+{
+  typedef CGAL::Search_traits_3<CGAL::Exact_predicates_inexact_constructions_kernel> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
+  std::vector<Traits::Point_d> cgal_points;
+  cgal_points.reserve(points.size());
+  for(const Vec3& p : points)
+    cgal_points.emplace_back(p[0], p[1], p[2]);
+  Search::Tree tree(cgal_points.begin(), cgal_points.end());
+  tree.build();
+  std::vector<double> radii(points.size(), 0.);
+  const unsigned k = 7; // the point itself and 6 neighbours
+  for(std::size_t i = 0; i < cgal_points.size(); ++i)
+  {
+    Search search(tree, cgal_points[i], k);
+    double farthest = 0.;
+    for(const auto& neighbour : search)
+      farthest = std::max(farthest, neighbour.second);
+    radii[i] = 0.8 * std::sqrt(farthest);
+  }
+  return radii;
+}
 
 /// Renders `points` with unit `normals` (or 0 0 0: unoriented, drawn grey) as
 /// discs of the given `radii` (in the points' units) to the PNG file `path`.

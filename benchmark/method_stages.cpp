@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Writes the intermediate results of orient_by_contraction_visibility, stage
 // by stage, as point files for the manual's figures (the paper's Fig. 2), and
 // prints the share of outward normals at each stage.

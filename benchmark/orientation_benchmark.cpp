@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Benchmark of CGAL::orient_by_contraction_visibility against CGAL::mst_orient_normals and, when
 // Debian's python3-open3d is installed, Open3D's PointCloud.orient_normals_consistent_tangent_plane.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Accuracy of orient_by_contraction_visibility for one setting of its
 // parameters, beside mst_orient_normals, on CGAL meshes sampled with their
 // face normals as truth and PCA (k = 18) normals. Used to choose defaults

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // orient_points: orients the normals of a point set file with
 // CGAL::orient_by_contraction_visibility() (or CGAL::mst_orient_normals()),
 // and optionally reconstructs a surface (Poisson) and renders a picture.

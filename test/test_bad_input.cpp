@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad input gets the documented outcome: nothing lost, no exception from bad
 // data, unit normals out, unorientable points packed at the end in order.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The orienter on any point container with any kernel: std::vector of
 // std::pair, of std::tuple, of CGAL::Point_with_normal_3, std::deque,
 // std::list and CGAL::Point_set_3, with Simple_cartesian<double>, Epick and

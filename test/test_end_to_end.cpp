@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The whole method with PCA normals: analytic shapes, CGAL's meshes sampled
 // with their face normals as truth beside mst_orient_normals, determinism,
 // Sequential and Parallel agreement, and cancellation.

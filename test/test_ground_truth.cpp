@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Checks test/support/ground_truth.h: sampling bunny00.off gives points whose
 // PCA and jet normals agree with the true face normals up to sign, sampling is
 // reproducible, and the defects do what they say.

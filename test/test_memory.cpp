@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The orienter's memory is bounded by a documented number of bytes per point
 // (README, "Memory"): measured at one million points, a ceiling and not a
 // time limit. The points are a sphere with its true normals given random

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Properties of the orienter that hold for any input, checked on inputs drawn
 // with random seeds. The seed of a run is printed; ORIENT_TEST_SEED=<seed>
 // replays it.

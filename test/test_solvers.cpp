@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sparse solvers of the screened systems (screened_laplacian_solver.h),
 // the views' samples of the hidden point removal (visibility_voting.h), and
 // the smoothing's skipped scales, each on its own on analytic shapes.

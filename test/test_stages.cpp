@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Each stage of the method on its own, on analytic shapes.
 
 #include "shapes.h"

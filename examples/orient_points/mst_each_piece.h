@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CGAL::mst_orient_normals() on each connected piece of the neighbour graph,
 // for the orient_points example's --method mst.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Command line of the orient_points example: the options, their defaults,
 // their checks and the --help text. Every check that can be made before the
 // input is read is made here, so a wrong command line fails before any work.

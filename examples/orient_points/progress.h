@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Progress bar of the orient_points example, fed by the `callback` named
 // parameter of CGAL's functions (progress in [0, 1], possibly from several
 // threads); for the stages whose CGAL function reports nothing (reading,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading INPUT for orient_points: the checks on the file, CGAL's point set
 // reader, and the checks on what was read. The tool and its fuzz target
 // (test/fuzz) both call read_input(), so the fuzzer feeds its bytes to exactly

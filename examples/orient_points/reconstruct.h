@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Surface reconstruction of the orient_points example: CGAL's Poisson
 // reconstruction with the checks it lacks, trimming of the faces far from the
 // points, and writing the mesh.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Picture of an oriented point set, as in the figures of the paper: each
 // point is a small disc in its tangent plane, z-buffered, seen in an
 // orthographic view. Points whose normal faces the eye are lit (Lambert) in a

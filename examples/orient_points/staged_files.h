@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // All-or-nothing output files for the orient_points example.
 //
 // Every file the program writes (OUTPUT, MESH, PICTURE) is first written to a

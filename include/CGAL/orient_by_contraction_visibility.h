@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Orienting raw point sets by global contraction and visibility voting.
 //
 // A drop-in alternative to CGAL::mst_orient_normals(): the same range, the

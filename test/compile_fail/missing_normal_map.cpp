@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Must not compile: the orienter is called without a normal map. The
 // compiler's message must say so ("needs a normal_map"); see
 // test/containers_tests.cmake. With -DWITH_NORMAL_MAP it compiles, which

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz target: arbitrary bytes as an INPUT file of orient_points (the first
 // byte picks the extension: '0' .xyz, '1' .pwn, '2' .ply, '3' .off, others
 // modulo 4), read by the tool's own read_input(), then oriented by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the fuzz target on files, as libFuzzer does on a corpus, with any
 // compiler: fuzz_replay FILE_OR_FOLDER... Exits non-zero when an argument
 // cannot be read or holds no file; a bug in the target aborts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Ground truth for tests and benchmarks: points sampled on a mesh with the
 // normal of the face they lie on, defects to apply to them (noise, uneven
 // density, holes, sparsity), unoriented normal estimation and scores.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the two orienters on the same points and unoriented normals and
 // returns the normals in input order, whatever the orienter did to the order.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The extra peak resident memory of a piece of work, on Linux: free heap pages
 // are released (malloc_trim), the peak (VmHWM) is reset to the current
 // resident size by writing "5" to /proc/self/clear_refs, and the peak after

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Analytic shapes sampled with their true outward normals, for tests:
 // spheres, tori, an open hemisphere, a thin plate (two close sheets) and a
 // wavy open sheet.

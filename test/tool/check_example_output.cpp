@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test checker of the *_example programs: reads what an example wrote and
 // checks it. Prints one line; exit status 0 when every check holds.
 //

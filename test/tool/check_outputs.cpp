@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test checker of the orient_points tool: compares what the tool wrote with
 // what it was given. Prints one line; exit status 0 when every check holds.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Test helper of the orient_points tool: writes points sampled uniformly on a
 // sphere, in random order, as a point file (.xyz, .pwn, .ply, .off: by
 // extension, coordinates with 17 digits or binary PLY).

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Named parameters of CGAL::orient_by_contraction_visibility() that CGAL 5.5
 // does not have.
 //

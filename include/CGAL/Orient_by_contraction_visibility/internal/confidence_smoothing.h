@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Steps 6 and 7 (solve): confidence-weighted Laplacian smoothing of normals
 // (paper, eq. 4 and 5) and the Flip operator.
 //     [L; W] N = [0; W N_target]   <=>   (L^T L + W^2) N = W^2 N_target.

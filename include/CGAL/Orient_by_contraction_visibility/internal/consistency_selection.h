@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // After step 7: choosing, per connected piece, among orientations computed
 // with different scales of the visibility confidence weights.
 //

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 3 of the method: one Laplacian contraction (paper, Section 3.1, eq. 1-2).
 // X' minimises ||W_L L X'||^2 + sum W_H^2 ||x'_i - x_i||^2, that is
 //     (L^T L + (W_H / W_L)^2 I) X' = (W_H / W_L)^2 X,

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 4 of the method: the hidden point removal operator of Katz, Tal and
 // Basri 2007 (paper, Section 3.2). Seen from C, each point q = x - C is
 // flipped through a sphere of radius R: q' = q + 2 (R - |q|) q / |q|; the

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 2 (end): the combinatorial Laplacian on the neighbour graph (paper,
 // Section 3.1: "combinational weights", no local Delaunay triangulation).
 // Row i is x_i minus the mean of its neighbours: L = I - D^-1 A. A point

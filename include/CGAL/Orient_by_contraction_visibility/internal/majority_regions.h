@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 7 (weights): majority-determined confidences C^maj (paper, Section 3.4).
 // The points are clustered by orientation into regions: connected pieces of
 // the neighbour graph keeping only the edges whose two current normals agree

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 2 of the method: neighbourhoods (paper, Section 3.1).
 // The k nearest neighbours of each point, of which the k/2 with the smallest
 // tangential-direction-favoured distance of Huang et al. 2009 (paper, eq. 3)

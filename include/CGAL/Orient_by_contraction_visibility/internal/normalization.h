@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 1 of the method: the normalized frame (paper, Section 3.2).
 // The bounding box is centred at the origin and its main diagonal scaled to
 // 1.6, so that the default viewpoints on the cube [-1,1]^3 surround the shape

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // After step 5, with the default viewpoints: pieces seen from both sides.
 //
 // A closed surface is seen by each viewpoint from outside only: the views

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Before step 1: which input points can be oriented. A point needs finite
 // coordinates and a finite, non-zero normal; its normal is used at unit length.
 

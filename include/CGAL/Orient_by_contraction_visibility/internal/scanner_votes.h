@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 5, with known scanner positions: facing votes. A scanner sees the
 // front of what it scans, so a point that a given viewpoint sees (the hidden
 // point removal of the input points alone) votes for the side of its normal

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // The one linear system behind the contraction (eq. 1-2) and both smoothings
 // (eq. 4 and 5). Each is a least-squares problem [a L; W] X = [0; W B] whose
 // normal equations are

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Large sets (not in the paper): the method is solved on a subset of at most
 // `maximum_number_of_solved_points` points, and every other point takes the
 // sign its nearest solved points agree on. The method's cost grows faster

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Before step 1: exact duplicates are merged. Copies of one point would fill
 // each other's neighbourhoods, and the convex hull keeps only one of them as
 // a vertex, so the copies' votes would differ at random. The method runs on

@@ -1,3 +1,6 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
 // Step 5 of the method: visibility voting and the first orientation N_vv
 // (paper, Sections 3.2 and 3.3). The input points P and the contracted points
 // S are seen together from each viewpoint: c_i += 1 when p_i is visible,

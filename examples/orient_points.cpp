@@ -722,10 +722,11 @@ int main(int argc, char** argv)
   }
   catch(const CGAL::Failure_exception& e)
   {
-    return fail(" while " + stage + ": CGAL " +
-                (e.expression().empty() ? std::string() : "check '" + e.expression() + "' failed") +
-                (e.message().empty() ? std::string() : " (" + one_line(e.message()) + ")") + " in " + e.filename() +
-                ":" + std::to_string(e.line_number()));
+    // CGAL's message first when there is one, then the check and where it failed.
+    const std::string where = e.filename() + ":" + std::to_string(e.line_number());
+    const std::string message = one_line(e.message());
+    const std::string check = e.expression().empty() ? std::string() : "check '" + e.expression() + "' failed in ";
+    return fail(" while " + stage + ": CGAL: " + (message.empty() ? check + where : message + " (" + check + where + ")"));
   }
   catch(const std::bad_alloc&)
   {

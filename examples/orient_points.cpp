@@ -53,6 +53,10 @@ using op::Kernel;
 using op::Point;
 using op::Vector;
 using op::Entry;
+using op::Log;
+using op::Stopwatch;
+using op::format_number;
+using op::format_fixed;
 using op::check_input_file;
 using op::internal::first_line;
 using op::internal::one_line;
@@ -82,60 +86,6 @@ bool usable_normal(const Vector& n)
 
 Vector unit(const Vector& n) { return n / std::sqrt(n.squared_length()); }
 
-std::string format_number(double v)
-{
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-std::string format_fixed(double v)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.2f", v);
-  return buffer;
-}
-
-std::string format_seconds(double s)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%8.2f s", s);
-  return buffer;
-}
-
-/// Seconds since construction.
-struct Stopwatch
-{
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double seconds() const
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
-};
-
-/// Summary lines on stderr, one per stage as it ends (none with --quiet), and
-/// notes on what the user must know about the data.
-struct Log
-{
-  std::ostream& err;
-  bool quiet;
-  void stage(const std::string& name, double seconds, const std::string& text)
-  {
-    if(quiet)
-      return;
-    std::string padded = name;
-    padded.resize(std::max<std::size_t>(padded.size(), 11), ' ');
-    err << padded << format_seconds(seconds) << "   " << text << std::endl;
-  }
-  void note(const std::string& text)
-  {
-    if(!quiet)
-      err << "note: " << text << std::endl;
-  }
-  /// A note that --quiet keeps: data the user would otherwise not know about.
-  void warning(const std::string& text) { err << "note: " << text << std::endl; }
-};
-
 /// Refuses a target that is INPUT, by the same or another path: writing it would lose the input.
 void check_not_input(const std::string& target, const std::string& what, const std::string& input)
 {
@@ -144,34 +94,6 @@ void check_not_input(const std::string& target, const std::string& what, const s
                          target_status.st_dev == input_status.st_dev && target_status.st_ino == input_status.st_ino;
   if(target == input || same_file)
     throw op::Error(what + " '" + target + "' is INPUT; nothing was written");
-}
-
-std::vector<Point> read_viewpoints(const std::string& path)
-{
-  struct stat st;
-  if(::stat(path.c_str(), &st) != 0 || S_ISDIR(st.st_mode))
-    throw op::Error("cannot read --viewpoints-file '" + path + "': " +
-                    (S_ISDIR(st.st_mode) ? std::string("it is a folder") : std::string(std::strerror(errno))));
-  std::ifstream is(path);
-  if(!is)
-    throw op::Error("cannot read --viewpoints-file '" + path + "': " + std::strerror(errno));
-  std::vector<Point> v;
-  std::string line;
-  for(std::size_t number = 1; std::getline(is, line); ++number)
-  {
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if(first == std::string::npos || line[first] == '#')
-      continue;
-    std::istringstream ls(line);
-    double x, y, z;
-    if(!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-      throw op::Error("--viewpoints-file '" + path + "', line " + std::to_string(number) +
-                      ": expected \"x y z\", got '" + one_line(line) + "'");
-    v.emplace_back(x, y, z);
-  }
-  if(v.empty())
-    throw op::Error("--viewpoints-file '" + path + "' holds no viewpoint");
-  return v;
 }
 
 /// Calls f(np), with np extended by contraction_weight when it was given (its
@@ -244,13 +166,9 @@ public:
   const std::string& written() const { return staged_.committed(); }
 
 private:
-  std::function<bool(double)> progress()
-  {
-    return [this](double x) {
-      bar_.update(x);
-      return true;
-    };
-  }
+  /// The `callback` named parameter, by reference: CGAL 5.5's jet and PCA estimators keep a
+  /// reference to the callback they were given, which a temporary copy would leave dangling.
+  auto progress() const { return std::cref(progress_); }
 
   /// Everything that can be checked before the work: the targets can be
   /// created and are not INPUT, the input can be opened, the viewpoints file parses.
@@ -266,7 +184,7 @@ private:
     picture_temp_ = o_.render.empty() ? std::string() : staged_.add(o_.render, "PICTURE");
     check_input_file(o_.input);
     if(o_.method == op::Method::contraction_visibility && !o_.viewpoints_file.empty())
-      scanners_ = read_viewpoints(o_.viewpoints_file);
+      scanners_ = op::read_viewpoints(o_.viewpoints_file);
   }
 
   void read()
@@ -308,10 +226,15 @@ private:
       return;
     stage_ = "thinning";
     const Stopwatch watch;
-    bar_.start_untold("thin");
+    const std::string options =
+      (o_.outlier_factor ? "--remove-outliers " + format_number(*o_.outlier_factor) : std::string()) +
+      (o_.outlier_factor && o_.simplify_factor ? " and " : "") +
+      (o_.simplify_factor ? "--simplify " + format_number(*o_.simplify_factor) : std::string());
     if(work_.size() < 25)
-      throw op::Error("--remove-outliers and --simplify need at least 25 points with finite coordinates, INPUT has " +
+      throw op::Error(options + ": thinning needs at least 25 points with finite coordinates, INPUT has " +
                       std::to_string(work_.size()));
+    bar_.start_untold("thin");
+    const std::size_t finite_before = work_.size();
     const auto np = CGAL::parameters::point_map(Point_map());
     std::string text;
     if(o_.outlier_factor)
@@ -323,10 +246,12 @@ private:
                     work_, k, np.threshold_percent(100.).threshold_distance(*o_.outlier_factor * mean)),
                   work_.end());
       const std::size_t removed = before - work_.size();
-      text = std::to_string(removed) + (removed == 1 ? " outlier" : " outliers") + " removed (mean distance to 24 neighbours above " +
-             format_number(*o_.outlier_factor) + " x its average " + format_number(mean) + ")";
+      // CGAL's score: the root mean square of the distances to the k neighbours.
+      text = std::to_string(removed) + (removed == 1 ? " outlier" : " outliers") +
+             " removed (root mean square distance to 24 neighbours above " + format_number(*o_.outlier_factor) +
+             " x the points' mean distance to 24 neighbours, " + format_number(mean) + ")";
     }
-    if(o_.simplify_factor)
+    if(o_.simplify_factor && work_.size() > 6)
     {
       const double spacing = CGAL::compute_average_spacing<Concurrency>(work_, 6, np);
       const std::size_t before = work_.size();
@@ -334,8 +259,15 @@ private:
       text += (text.empty() ? "" : "; ") + std::to_string(before - work_.size()) +
               " removed by the grid of cell " + format_number(*o_.simplify_factor * spacing);
     }
-    keep_only_work_and_non_finite();
     bar_.finish();
+    // What is left must still be a surface for the normals, as read_input() asks of INPUT.
+    const std::size_t needed = o_.normals == op::Normals::jet ? 6 : 3;
+    const std::vector<Point> left = op::positions(work_);
+    if(left.size() < needed || op::internal::affine_dimension(left) < 2)
+      throw op::Error(options + " left " + std::to_string(left.size()) + " of the " + std::to_string(finite_before) +
+                      " points with finite coordinates, too few to span a surface (at least " +
+                      std::to_string(needed) + " not on a line): use a larger factor");
+    keep_only_work_and_non_finite();
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if(!o_.reconstruct.empty())
       op::check_reconstructible(op::positions(work_), "the set of points left by thinning");
@@ -656,6 +588,10 @@ private:
   std::string& stage_;
   Log log_;
   op::Progress_bar bar_;
+  const std::function<bool(double)> progress_ = [this](double x) {
+    bar_.update(x);
+    return true;
+  };
   op::Staged_files staged_;
   std::string output_temp_, mesh_temp_, picture_temp_;
   std::vector<Point> scanners_; // --viewpoints-file

@@ -37,7 +37,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_garbage_ply error_truncated_ply error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_unknown_option error_missing_output
     error_output_extension error_output_folder_missing error_two_inputs error_missing_value
     error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
-    error_remove_outliers_zero error_simplify_text error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
+    error_remove_outliers_zero error_simplify_text error_thinning_leaves_too_few error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
     error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_solved_points_zero error_solved_points_text error_viewpoints_7 error_viewpoints_both
     error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
     error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_normals_unknown error_method_unknown error_mst_option_with_cv
@@ -200,6 +200,19 @@ elseif(CASE STREQUAL "xyz_extra_column")
   endif()
   sphere(reference.ply 1500)
   run_ok("${CHECK}" points "${WORK}/reference.ply" "${OUT}")
+  # A first line with the point count, as CGAL's reader allows.
+  file(READ "${WORK}/sphere.xyz" points)
+  file(WRITE "${WORK}/counted.xyz" "1500 4\n${points}")
+  tool_then_check(TOOL_ARGS "${WORK}/counted.xyz" -o "${OUT}"
+                  CHECK_ARGS points "${WORK}/reference.ply" "${OUT}")
+  # "x y z nx ny nz label": CGAL's reader drops the 7th column; it is kept as column_7, the normals read.
+  sphere(normals_and_label.xyz 1500 --normals outward --label)
+  tool_then_check(TOOL_ARGS "${WORK}/normals_and_label.xyz" -o "${OUT}" --ascii --normals input --method none
+                  CHECK_ARGS points "${WORK}/reference.ply" "${OUT}")
+  file(READ "${OUT}" head LIMIT 400)
+  if(NOT head MATCHES "property double nz\nproperty double column_7\n" OR NOT err MATCHES "7 columns: x y z, normals and column_7")
+    message(FATAL_ERROR "column_7 is not in OUTPUT after the normals, or stderr does not say so:\n${head}\n${err}")
+  endif()
 
 elseif(CASE STREQUAL "remove_outliers")
   # 20 points far from the sphere are left out; the sphere's points are all kept, in order.
@@ -212,7 +225,7 @@ elseif(CASE STREQUAL "remove_outliers")
   file(WRITE "${WORK}/with_outliers.xyz" "${points}")
   tool_then_check(TOOL_ARGS "${WORK}/with_outliers.xyz" -o "${OUT}" --remove-outliers 2
                   CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --subset)
-  if(NOT err MATCHES "thin +[0-9.]+ s +20 outliers removed [^\n]*: 1500 points left")
+  if(NOT err MATCHES "thin +[0-9.]+ s +20 outliers removed \\(root mean square distance to 24 neighbours above 2 x [^\n]*: 1500 points left")
     message(FATAL_ERROR "stderr does not report the 20 outliers removed:\n${err}")
   endif()
 
@@ -542,6 +555,9 @@ elseif(CASE MATCHES "^error_")
   elseif(name STREQUAL "remove_outliers_zero")
     set(args "${IN}" ${targets} --remove-outliers 0)
     set(expect "--remove-outliers must be positive")
+  elseif(name STREQUAL "thinning_leaves_too_few")
+    set(args "${IN}" ${targets} --remove-outliers 0.01)
+    set(expect "--remove-outliers 0.01 left 0 of the 1500 points with finite coordinates, too few to span a surface")
   elseif(name STREQUAL "simplify_text")
     set(args "${IN}" ${targets} --simplify fine)
     set(expect "--simplify expects a number")

@@ -85,8 +85,9 @@ The reconstruction uses the oriented points only; the picture shows all the
 points with finite coordinates, the unoriented ones in grey.
 
 An .xyz or .pwn INPUT is "x y z" or "x y z nx ny nz" per line; columns 4-6
-that are integers 0-255 and not unit triples are read as colours, and 4 or 5
-columns as x y z and extra values (column_4, column_5), never as normals.
+that are integers 0-255 and not unit triples are read as colours, 4 or 5
+columns as x y z and extra values (column_4, column_5), never as normals, and
+columns after the 6th as extra values (column_7...).
 
 Output:
   -o, --output FILE          .ply (binary unless --ascii): INPUT's points
@@ -130,10 +131,10 @@ Output:
 
 Thinning (before the normals; OUTPUT then holds the points kept, in
 INPUT's order):
-  --remove-outliers F        leave out the points whose mean distance to
-                             their 24 nearest neighbours exceeds F times
-                             its average over all points
-                             (CGAL::remove_outliers; F > 0, e.g. 2)
+  --remove-outliers F        leave out the points whose root mean square
+                             distance to their 24 nearest neighbours
+                             exceeds F times the points' mean distance to
+                             them (CGAL::remove_outliers; F > 0, e.g. 2)
   --simplify F               keep one point per cell of a grid of F times
                              the average spacing (mean distance to the 6
                              nearest neighbours; CGAL::grid_simplify_point_set;

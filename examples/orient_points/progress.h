@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Progress bar of the orient_points example, fed by the `callback` named
+// What the orient_points example reports as it works: the summary line of
+// each stage (Log), and the progress bar.
+//
+// The progress bar is fed by the `callback` named
 // parameter of CGAL's functions (progress in [0, 1], possibly from several
 // threads); for the stages whose CGAL function reports nothing (reading,
 // Poisson), a line with the elapsed time that a thread refreshes. It appears
@@ -13,6 +16,8 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <sstream>
+#include <iostream>
 #include <ostream>
 #include <condition_variable>
 #include <string>
@@ -21,6 +26,61 @@
 #include <unistd.h>
 
 namespace orient_points {
+
+inline std::string format_number(double v)
+{
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+inline std::string format_fixed(double v)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.2f", v);
+  return buffer;
+}
+
+inline std::string format_seconds(double s)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%8.2f s", s);
+  return buffer;
+}
+
+/// Seconds since construction.
+struct Stopwatch
+{
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double seconds() const
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
+
+/// Summary lines on stderr, one per stage as it ends (none with --quiet), and
+/// notes on what the user must know about the data.
+struct Log
+{
+  std::ostream& err;
+  bool quiet;
+  void stage(const std::string& name, double seconds, const std::string& text)
+  {
+    if(quiet)
+      return;
+    std::string padded = name;
+    padded.resize(std::max<std::size_t>(padded.size(), 11), ' ');
+    err << padded << format_seconds(seconds) << "   " << text << std::endl;
+  }
+  void note(const std::string& text)
+  {
+    if(!quiet)
+      err << "note: " << text << std::endl;
+  }
+  /// A note that --quiet keeps: data the user would otherwise not know about.
+  void warning(const std::string& text) { err << "note: " << text << std::endl; }
+};
+
 
 class Progress_bar
 {

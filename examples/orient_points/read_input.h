@@ -176,14 +176,20 @@ inline Xyz_columns xyz_columns(const std::string& path)
 }
 
 /// Reads an .xyz or .pwn file whose columns CGAL's reader would misread
-/// (colours as normals) or refuse (4 or 5 columns): x y z as the point,
-/// colours as the uchar properties red, green, blue, any other column as the
-/// double property column_N (N counted from 1).
+/// (colours as normals), refuse (4 or 5 columns) or drop (columns after the
+/// 6th): x y z as the point, columns 4-6 as the normal or as the uchar
+/// properties red, green, blue (colours), any other column as the double
+/// property column_N (N counted from 1). The count of columns is that of the
+/// first lines (xyz_columns): a later line with fewer is an error, the
+/// numbers after that count are not read.
 inline void read_xyz_columns(const std::string& path, const Xyz_columns& columns, Point_set& points)
 {
+  const bool normals = !columns.colours && columns.count >= 6;
+  if(normals)
+    points.add_normal_map();
   std::vector<Point_set::Property_map<double>> extra;
   Point_set::Property_map<unsigned char> rgb[3];
-  for(std::size_t c = 3; c < columns.count; ++c)
+  for(std::size_t c = normals ? 6 : 3; c < columns.count; ++c)
     if(columns.colours && c < 6)
       rgb[c - 3] = points.add_property_map<unsigned char>(c == 3 ? "red" : c == 4 ? "green" : "blue", 0).first;
     else
@@ -196,7 +202,7 @@ inline void read_xyz_columns(const std::string& path, const Xyz_columns& columns
     if(skipped_xyz_line(line))
       continue;
     const std::vector<double> v = leading_numbers(line);
-    if(first_data_line && v.size() == 1) // the point count
+    if(first_data_line && !v.empty() && v.size() < 3) // a point count, as CGAL's reader allows
     {
       first_data_line = false;
       continue;
@@ -207,8 +213,10 @@ inline void read_xyz_columns(const std::string& path, const Xyz_columns& columns
                   std::to_string(number) + ": " + std::to_string(v.size()) + " numbers, expected " +
                   std::to_string(columns.count) + ")");
     const Point_set::Index index = *points.insert(Point(v[0], v[1], v[2]));
+    if(normals)
+      points.normal(index) = Vector(v[3], v[4], v[5]);
     std::size_t next_extra = 0;
-    for(std::size_t c = 3; c < columns.count; ++c)
+    for(std::size_t c = normals ? 6 : 3; c < columns.count; ++c)
       if(columns.colours && c < 6)
       {
         if(!(v[c] >= 0. && v[c] <= 255. && v[c] == std::floor(v[c])))
@@ -289,6 +297,35 @@ inline void check_ply_header(const std::string& path)
   }
 }
 
+/// The scanner positions of --viewpoints-file: one "x y z" per line, "#" comments.
+inline std::vector<Point> read_viewpoints(const std::string& path)
+{
+  struct stat st;
+  if(::stat(path.c_str(), &st) != 0 || S_ISDIR(st.st_mode))
+    throw Error("cannot read --viewpoints-file '" + path + "': " +
+                    (S_ISDIR(st.st_mode) ? std::string("it is a folder") : std::string(std::strerror(errno))));
+  std::ifstream is(path);
+  if(!is)
+    throw Error("cannot read --viewpoints-file '" + path + "': " + std::strerror(errno));
+  std::vector<Point> v;
+  std::string line;
+  for(std::size_t number = 1; std::getline(is, line); ++number)
+  {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if(first == std::string::npos || line[first] == '#')
+      continue;
+    std::istringstream ls(line);
+    double x, y, z;
+    if(!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      throw Error("--viewpoints-file '" + path + "', line " + std::to_string(number) +
+                      ": expected \"x y z\", got '" + internal::one_line(line) + "'");
+    v.emplace_back(x, y, z);
+  }
+  if(v.empty())
+    throw Error("--viewpoints-file '" + path + "' holds no viewpoint");
+  return v;
+}
+
 /// Reads INPUT (a checked file) with CGAL::IO::read_point_set(). `chatter`
 /// is where CGAL's messages go: its first line explains a failed read.
 /// Throws Error when the file is not a valid point file, holds no point, or
@@ -303,15 +340,20 @@ inline Input_points read_input(const std::string& path, std::ostringstream& chat
   Point_set& file_points = input.file_points;
   const internal::Xyz_columns columns =
     extension == "xyz" || extension == "pwn" ? internal::xyz_columns(path) : internal::Xyz_columns();
-  if(!columns.mixed && (columns.colours || columns.count == 4 || columns.count == 5))
+  if(!columns.mixed && (columns.colours || columns.count == 4 || columns.count == 5 || columns.count > 6))
   {
     internal::read_xyz_columns(path, columns, file_points);
-    input.columns_note =
-      columns.colours ? "columns 4-6 are colours (integers 0-255), not normals: a PLY OUTPUT keeps them as red, "
-                        "green, blue"
-                      : std::to_string(columns.count) + " columns: x y z and " +
-                          (columns.count == 4 ? "column_4" : "column_4, column_5") +
-                          ", not normals, which a PLY OUTPUT keeps";
+    const std::size_t first_extra = columns.colours || columns.count > 6 ? 6 : 3;
+    std::string extra;
+    for(std::size_t c = first_extra; c < columns.count; ++c)
+      extra += (extra.empty() ? "" : ", ") + ("column_" + std::to_string(c + 1));
+    if(columns.colours)
+      input.columns_note = "columns 4-6 are colours (integers 0-255), not normals: a PLY OUTPUT keeps them as red, "
+                           "green, blue" + (extra.empty() ? std::string() : ", and " + extra);
+    else
+      input.columns_note = std::to_string(columns.count) + " columns: x y z" +
+                           (columns.count > 6 ? ", normals and " + extra : " and " + extra + ", not normals") +
+                           ", which a PLY OUTPUT keeps";
   }
   else
   {

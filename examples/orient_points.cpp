@@ -194,8 +194,7 @@ private:
     bar_.start_untold("read");
     op::Input_points input = op::read_input(o_.input, chatter_);
     bar_.finish();
-    file_has_normals_ = input.has_normals;
-    if(o_.normals == op::Normals::input && !file_has_normals_)
+    if(o_.normals == op::Normals::input && !input.has_normals)
       throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)" +
                       (input.columns_note.empty() ? std::string() : ": its " + input.columns_note));
     file_points_ = std::move(input.file_points);
@@ -211,7 +210,7 @@ private:
     if(!o_.reconstruct.empty())
       op::check_reconstructible(op::positions(work_), "INPUT");
     log_.stage("read", watch.seconds(),
-               std::to_string(size_) + " points " + (file_has_normals_ ? "with" : "without") + " normals from " +
+               std::to_string(size_) + " points " + (input.has_normals ? "with" : "without") + " normals from " +
                  o_.input +
                  (non_finite_.empty() ? std::string()
                                       : ", " + std::to_string(non_finite_.size()) + " with non-finite coordinates"));
@@ -270,7 +269,7 @@ private:
     keep_only_work_and_non_finite();
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if(!o_.reconstruct.empty())
-      op::check_reconstructible(op::positions(work_), "the set of points left by thinning");
+      op::check_reconstructible(left, "the set of points left by thinning");
   }
 
   /// After points were left out of work_: INPUT's points are those of work_ and non_finite_,
@@ -596,7 +595,6 @@ private:
   std::string output_temp_, mesh_temp_, picture_temp_;
   std::vector<Point> scanners_; // --viewpoints-file
   std::size_t size_ = 0;        // INPUT's points
-  bool file_has_normals_ = false;
   std::vector<Entry> work_;       // until orient()'s end: the points with finite coordinates
   std::vector<Entry> non_finite_; // and the others
   std::vector<Entry> points_;     // from orient()'s end: all of INPUT, in its order

@@ -24,7 +24,8 @@ echo "== 2/3: the orienter's tests under AddressSanitizer and UndefinedBehaviorS
 sanitized="$build-sanitize"
 cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DORIENT_SANITIZE=ON
 cmake --build "$sanitized" --parallel "$jobs" \
-  --target test_stages test_solvers test_bad_input test_properties test_end_to_end fuzz_replay
+  --target test_visibility_stages test_smoothing_stages test_solvers test_bad_input test_properties \
+  test_end_to_end fuzz_replay
 # The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same code.
 ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$sanitized" --output-on-failure --timeout 1500 -L orienter -E '^Data/'

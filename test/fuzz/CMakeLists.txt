@@ -7,12 +7,10 @@
 # (scripts/test.sh runs it for a bounded time).
 set(_fuzz_sources fuzz_orient_points_input.cpp)
 
-add_executable(fuzz_replay ${_fuzz_sources} replay_main.cpp)
-target_include_directories(fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/examples)
-target_link_libraries(fuzz_replay PRIVATE CGAL::Orient_by_contraction_visibility)
-add_test(NAME fuzz_replay
-  COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
-set_tests_properties(fuzz_replay PROPERTIES LABELS orienter)
+# (add_orienter_test: test/CMakeLists.txt.)
+add_orienter_test(fuzz_replay SOURCES ${_fuzz_sources} replay_main.cpp
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/examples NO_DATA LABELS orienter
+  OWN_MAIN ARGS ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 
 if(ORIENT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

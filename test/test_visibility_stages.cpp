@@ -1,5 +1,9 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Each stage of the method on its own, on analytic shapes.
+// The stages up to the visibility votes, each on its own on analytic shapes:
+// normalization, neighbourhoods, Laplacian, contraction, hidden point removal,
+// visibility and scanner votes, and the pieces the votes leave open or
+// undecided (test_smoothing_stages.cpp has the stages after the votes).
 
 #include "shapes.h"
 
@@ -9,10 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numeric>
 #include <random>
-#include <set>
 
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
 using internal::Point;
@@ -433,216 +435,4 @@ TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearl
   internal::orient_piece_by_spanning_tree(points, normals, std::vector<std::size_t>(piece.begin(), piece.begin() + 18),
                                           small);
   EXPECT_EQ(small, oriented);
-}
-
-TEST(Smoothing, FlipKeepsTheSignOnAZeroDotProduct)
-{
-  const std::vector<Vector> a = {Vector(0, 0, 1), Vector(0, 0, 1), Vector(1, 0, 0)};
-  const std::vector<Vector> b = {Vector(0, 0, -2), Vector(0, 0, 3), Vector(0, 1, 0)};
-  const std::vector<Vector> f = internal::flip(a, b);
-  EXPECT_EQ(f[0], Vector(0, 0, -1));
-  EXPECT_EQ(f[1], Vector(0, 0, 1));
-  EXPECT_EQ(f[2], Vector(1, 0, 0));
-}
-
-TEST(Smoothing, FillsZeroConfidencePointsFromTheirNeighbours)
-{
-  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 7);
-  const internal::Neighborhoods nb =
-    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
-  const shapes::Half_confident half = shapes::half_confident(sphere);
-  std::vector<Vector> smoothed;
-  ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
-  std::size_t right = 0, filled = 0;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    if (sphere.points[i].x() > -0.3 && sphere.points[i].x() <= 0.)
-    {
-      ++filled;
-      right += smoothed[i] * sphere.true_normals[i] > 0.;
-    }
-  EXPECT_GT(double(right), 0.95 * double(filled));
-}
-
-TEST(Smoothing, ComponentsWithoutVotesAreConstrained)
-{
-  const std::vector<double> votes = {0., -3., 0., 0.};
-  const std::vector<std::size_t> component = {0, 0, 1, 1};
-  EXPECT_EQ(internal::visibility_weights(votes, component, 2), (std::vector<double>{0., 9., 1., 1.}));
-}
-
-/// A sphere with its neighbour graph, its normals flipped where `flipped(point)`, and its majority.
-struct Flipped_part
-{
-  shapes::Sample sphere;
-  internal::Neighborhoods nb;
-  std::vector<Vector> normals;
-  std::vector<char> majority;
-};
-
-template <typename Flipped>
-Flipped_part sphere_with_flipped_part(std::size_t n, unsigned seed, const Flipped& flipped)
-{
-  Flipped_part s;
-  s.sphere = shapes::sphere(n, Point(0, 0, 0), 0.8, seed);
-  s.nb = internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
-  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
-    s.normals.push_back(flipped(s.sphere.points[i]) ? -s.sphere.true_normals[i] : s.sphere.true_normals[i]);
-  s.majority = internal::majority_points(s.nb.graph, s.normals, std::vector<std::size_t>(n, 0), 1);
-  return s;
-}
-
-TEST(MajorityRegions, AFlippedCapIsTheMinority)
-{
-  const Flipped_part s = sphere_with_flipped_part(4000, 8, [](const Point& p) { return p.z() > 0.6; });
-  const shapes::Sample& sphere = s.sphere;
-  const internal::Neighborhoods& nb = s.nb;
-  const std::vector<Vector>& normals = s.normals;
-  const std::vector<char>& majority = s.majority;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    EXPECT_EQ(majority[i], sphere.points[i].z() > 0.6 ? 0 : 1) << i;
-  // The second smoothing then corrects the cap, keeping the majority as it is.
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
-  std::vector<Vector> smoothed;
-  ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, smoothed));
-  const std::vector<Vector> corrected = internal::flip(normals, smoothed);
-  std::size_t right = 0;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-  {
-    right += corrected[i] * sphere.true_normals[i] > 0.;
-    if (majority[i])
-      EXPECT_EQ(smoothed[i], normals[i]) << i;
-  }
-  EXPECT_EQ(right, sphere.points.size());
-}
-
-TEST(MajorityRegions, TheFixedMajorityIsTheLimitOfLargeConfidences)
-{
-  // Eq. 5 with the confidence growing on the majority tends to the solve with the majority fixed.
-  const Flipped_part s = sphere_with_flipped_part(3000, 12, [](const Point& p) { return p.x() > 0.5; });
-  const internal::Neighborhoods& nb = s.nb;
-  const std::vector<Vector>& normals = s.normals;
-  const std::vector<char>& majority = s.majority;
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
-  std::vector<Vector> fixed;
-  ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, fixed));
-  double previous_gap = std::numeric_limits<double>::infinity();
-  for (double confidence : {1e2, 1e4, 1e6})
-  {
-    std::vector<double> weights(normals.size(), 0.);
-    for (std::size_t i = 0; i < normals.size(); ++i)
-      weights[i] = majority[i] ? confidence : 0.;
-    std::vector<Vector> weighted;
-    ASSERT_TRUE(internal::smooth_normals(solver, normals, weights, weighted));
-    double gap = 0.;
-    for (std::size_t i = 0; i < normals.size(); ++i)
-      gap = (std::max)(gap, std::sqrt((weighted[i] - fixed[i]).squared_length()));
-    EXPECT_LT(gap, previous_gap) << confidence;
-    previous_gap = gap;
-  }
-  EXPECT_LT(previous_gap, 1e-6);
-}
-
-TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)
-{
-  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 9);
-  const internal::Neighborhoods nb =
-    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  const auto edges = internal::reliable_edges(nb.graph, sphere.points, sphere.true_normals);
-  EXPECT_GT(edges.size(), sphere.points.size());
-  const std::vector<std::size_t> component(sphere.points.size(), 0);
-  EXPECT_EQ(internal::disagreements(edges, sphere.true_normals, component, 1), std::vector<std::size_t>{0});
-  std::vector<Vector> capped;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    capped.push_back(sphere.points[i].z() > 0.6 ? -sphere.true_normals[i] : sphere.true_normals[i]);
-  EXPECT_GT(internal::disagreements(edges, capped, component, 1).front(), 20u);
-  // An edge across two parallel sheets is not reliable: its orientations need not agree.
-  internal::Neighbor_graph pair;
-  pair.row_begin = {0, 1, 2};
-  pair.neighbors = {1, 0};
-  const std::vector<Point> across = {Point(0, 0, 0), Point(0, 0, 0.01)};
-  const std::vector<Vector> up = {Vector(0, 0, 1), Vector(0, 0, 1)};
-  EXPECT_TRUE(internal::reliable_edges(pair, across, up).empty());
-}
-
-TEST(SolvedSubset, AllPointsUpToTheLimitThenAboutTheLimitWhateverTheOrder)
-{
-  const shapes::Sample s = shapes::sphere(20000, Point(0, 0, 0), 1., 31);
-  std::vector<std::array<double, 3> > c = coordinates_of(s.points);
-  EXPECT_EQ(internal::solved_subset(c, 20000).size(), 20000u);
-  const std::vector<std::size_t> solved = internal::solved_subset(c, 2000);
-  EXPECT_NEAR(double(solved.size()), 2000., 200.); // about 4.5 standard deviations
-  EXPECT_TRUE(std::is_sorted(solved.begin(), solved.end()));
-  std::set<std::array<double, 3> > chosen;
-  for (std::size_t i : solved)
-    chosen.insert(c[i]);
-  std::reverse(c.begin(), c.end());
-  std::set<std::array<double, 3> > chosen_reversed;
-  for (std::size_t i : internal::solved_subset(c, 2000))
-    chosen_reversed.insert(c[i]);
-  EXPECT_EQ(chosen, chosen_reversed);
-  EXPECT_EQ(internal::coordinate_hash({{-0., 1., 2.}}), internal::coordinate_hash({{0., 1., 2.}}));
-  EXPECT_GE(internal::solved_subset(c, 1).size(), 1u);
-}
-
-TEST(SolvedSubset, CarriedSignsFollowTheSolvedPointsAcrossNearbySheets)
-{
-  // A thin plate: each unsolved point must take the sign of its own sheet, not of the one below.
-  const shapes::Sample s = shapes::plate(30000, 0.03, 32);
-  const std::vector<Point> points = normalized(s.points);
-  std::mt19937 random(33);
-  std::vector<Vector> unoriented;
-  for (const Vector& n : s.true_normals)
-    unoriented.push_back(random() % 2 ? n : -n);
-  const std::vector<std::size_t> solved = internal::solved_subset(coordinates_of(points), 3000);
-  std::vector<Vector> solved_oriented;
-  std::vector<int> solved_votes;
-  for (std::size_t i : solved)
-  {
-    solved_oriented.push_back(s.true_normals[i]);
-    solved_votes.push_back(int(i % 7));
-  }
-  std::vector<Vector> oriented;
-  std::vector<int> votes;
-  ASSERT_TRUE(internal::carry_orientation<CGAL::Parallel_tag>(points, unoriented, solved, solved_oriented,
-                                                              solved_votes, 10, nullptr, oriented, votes));
-  // On the two large faces (the four sides, 0.03 high, hold almost no solved point: no neighbour
-  // there has a normal to agree with).
-  std::size_t on_sheets = 0, outward = 0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (s.true_normals[i].z() != 0.)
-    {
-      ++on_sheets;
-      outward += oriented[i] * s.true_normals[i] > 0.;
-    }
-  EXPECT_GT(double(outward), 0.995 * double(on_sheets));
-  for (std::size_t t = 0; t < solved.size(); ++t)
-    ASSERT_EQ(votes[solved[t]], solved_votes[t]);
-  std::size_t nonzero = 0;
-  for (int v : votes)
-    nonzero += v != 0;
-  EXPECT_GT(nonzero, points.size() / 2) << "carried points get the votes of solved ones";
-
-  std::vector<Vector> sequential;
-  std::vector<int> sequential_votes;
-  internal::carry_orientation<CGAL::Sequential_tag>(points, unoriented, solved, solved_oriented, solved_votes, 10,
-                                                    nullptr, sequential, sequential_votes);
-  EXPECT_EQ(sequential, oriented);
-  EXPECT_EQ(sequential_votes, votes);
-}
-
-TEST(SolvedSubset, CancelStopsCarrying)
-{
-  const shapes::Sample s = shapes::sphere(300000, Point(0, 0, 0), 1., 34);
-  const std::vector<std::size_t> solved = internal::solved_subset(coordinates_of(s.points), 1000);
-  std::vector<Vector> solved_oriented;
-  for (std::size_t i : solved)
-    solved_oriented.push_back(s.true_normals[i]);
-  std::vector<Vector> oriented;
-  std::vector<int> votes;
-  std::size_t calls = 0;
-  EXPECT_FALSE(internal::carry_orientation<CGAL::Sequential_tag>(
-    s.points, s.true_normals, solved, solved_oriented, std::vector<int>(solved.size(), 1), 10,
-    [&](double) { return ++calls < 2; }, oriented, votes));
-  EXPECT_EQ(calls, 2u);
 }

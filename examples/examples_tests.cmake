@@ -23,17 +23,13 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     message(STATUS "CGAL data not found: only custom_property_maps_example is tested")
   endif()
 
+  include(${CMAKE_CURRENT_LIST_DIR}/../test/tool/script_test.cmake)
   foreach(_case IN LISTS _example_cases)
     string(REGEX REPLACE "\\..*" "" _example "${_case}")
-    add_test(NAME examples.${_case}
-      COMMAND ${CMAKE_COMMAND}
-        -DCASE=${_case}
-        -DEXAMPLE=$<TARGET_FILE:${_example}>
-        -DCHECK=$<TARGET_FILE:examples_check>
-        -DDATA=${CGAL_DATA_DIR}/points_3
-        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/examples_tests/${_case}
-        -P ${CMAKE_CURRENT_LIST_FILE})
-    set_tests_properties(examples.${_case} PROPERTIES TIMEOUT 300 LABELS examples)
+    add_script_test(examples.${_case}
+      DEFINE CASE=${_case} EXAMPLE=$<TARGET_FILE:${_example}> CHECK=$<TARGET_FILE:examples_check>
+             DATA=${CGAL_DATA_DIR}/points_3 WORK=${CMAKE_CURRENT_BINARY_DIR}/examples_tests/${_case}
+      PROPERTIES TIMEOUT 300 LABELS examples)
   endforeach()
   return()
 endif()

@@ -17,26 +17,25 @@
 // the reconstruction, and drawn in grey.
 
 #include <CGAL/compute_average_spacing.h>
-#include <CGAL/grid_simplify_point_set.h>
 #include <CGAL/jet_estimate_normals.h>
 #include <CGAL/orient_by_contraction_visibility.h>
 #include <CGAL/pca_estimate_normals.h>
-#include <CGAL/remove_outliers.h>
 
 #include "orient_points/mst_each_piece.h"
 #include "orient_points/options.h"
+#include "orient_points/orienter_parameters.h"
 #include "orient_points/progress.h"
 #include "orient_points/read_input.h"
 #include "orient_points/reconstruct.h"
 #include "orient_points/render.h"
 #include "orient_points/staged_files.h"
+#include "orient_points/thin.h"
+#include "orient_points/unoriented.h"
+#include "orient_points/write_output.h"
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstring>
 #include <functional>
-#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <sstream>
@@ -44,8 +43,6 @@
 #include <tuple>
 #include <utility>
 #include <vector>
-
-#include <sys/stat.h>
 
 namespace op = orient_points;
 
@@ -62,82 +59,11 @@ using op::internal::first_line;
 using op::internal::one_line;
 using op::Point_map;
 using op::Normal_map;
-
-typedef CGAL::Parallel_if_available_tag Concurrency;
-
-/// Writable property map Entry -> int storing the vote by the entry's INPUT
-/// index (its key is taken by const reference, as the orienter passes it).
-struct Vote_map
-{
-  typedef Entry key_type;
-  typedef int value_type;
-  typedef int reference;
-  typedef boost::writable_property_map_tag category;
-  std::vector<int>* votes;
-  friend void put(const Vote_map& map, const Entry& e, int vote) { (*map.votes)[std::get<2>(e)] = vote; }
-};
+using op::Concurrency;
+using op::usable_normal;
+using op::unit;
 
 namespace {
-
-bool usable_normal(const Vector& n)
-{
-  return std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z()) && n.squared_length() > 0.;
-}
-
-Vector unit(const Vector& n) { return n / std::sqrt(n.squared_length()); }
-
-/// Refuses a target that is INPUT, by the same or another path: writing it would lose the input.
-void check_not_input(const std::string& target, const std::string& what, const std::string& input)
-{
-  struct stat target_status, input_status;
-  const bool same_file = ::stat(target.c_str(), &target_status) == 0 && ::stat(input.c_str(), &input_status) == 0 &&
-                         target_status.st_dev == input_status.st_dev && target_status.st_ino == input_status.st_ino;
-  if(target == input || same_file)
-    throw op::Error(what + " '" + target + "' is INPUT; nothing was written");
-}
-
-/// Calls f(np), with np extended by contraction_weight when it was given (its
-/// default, 1/(5E), depends on the input and has no value to pass) and by the
-/// scanner positions when a file gave them (the default is the viewcube).
-template <typename NP, typename F>
-void with_optional_parameters(const NP& np, const op::Options& o, const std::vector<Point>& scanners, F&& f)
-{
-  const auto with_scanners = [&](const auto& chain) {
-    if(scanners.empty())
-      f(chain);
-    else
-      f(chain.viewpoints(scanners));
-  };
-  if(o.contraction_weight)
-    with_scanners(np.contraction_weight(*o.contraction_weight));
-  else
-    with_scanners(np);
-}
-
-/// Writes `points` (INPUT as read, with the oriented normals) with every
-/// property to a PLY file; to .xyz and .pwn files, points and normals only.
-void write_points(const std::string& path, const std::string& extension, const op::Point_set& points, bool ascii)
-{
-  std::ofstream os(path, std::ios::binary);
-  bool ok = bool(os);
-  if(ok)
-  {
-    if(extension == "ply")
-    {
-      if(ascii)
-        CGAL::IO::set_ascii_mode(os);
-      else
-        CGAL::IO::set_binary_mode(os);
-      ok = CGAL::IO::write_PLY(os, points, CGAL::parameters::stream_precision(17));
-    }
-    else
-      ok = CGAL::IO::write_XYZ(os, points, CGAL::parameters::stream_precision(17));
-    os.close();
-    ok = ok && bool(os);
-  }
-  if(!ok)
-    throw op::Error("cannot write OUTPUT: " + std::string(std::strerror(errno)));
-}
 
 /// One run of the tool. run() calls the stages in order; each prints its
 /// summary line as it ends, and each file is renamed onto its target as soon
@@ -174,11 +100,11 @@ private:
   /// created and are not INPUT, the input can be opened, the viewpoints file parses.
   void check_before_work()
   {
-    check_not_input(o_.output, "OUTPUT", o_.input);
+    op::check_not_input(o_.output, "OUTPUT", o_.input);
     if(!o_.reconstruct.empty())
-      check_not_input(o_.reconstruct, "MESH", o_.input);
+      op::check_not_input(o_.reconstruct, "MESH", o_.input);
     if(!o_.render.empty())
-      check_not_input(o_.render, "PICTURE", o_.input);
+      op::check_not_input(o_.render, "PICTURE", o_.input);
     output_temp_ = staged_.add(o_.output, "OUTPUT");
     mesh_temp_ = o_.reconstruct.empty() ? std::string() : staged_.add(o_.reconstruct, "MESH");
     picture_temp_ = o_.render.empty() ? std::string() : staged_.add(o_.render, "PICTURE");
@@ -234,30 +160,11 @@ private:
                       std::to_string(work_.size()));
     bar_.start_untold("thin");
     const std::size_t finite_before = work_.size();
-    const auto np = CGAL::parameters::point_map(Point_map());
     std::string text;
     if(o_.outlier_factor)
-    {
-      const unsigned k = 24;
-      const double mean = CGAL::compute_average_spacing<Concurrency>(work_, k, np);
-      const std::size_t before = work_.size();
-      work_.erase(CGAL::remove_outliers<Concurrency>(
-                    work_, k, np.threshold_percent(100.).threshold_distance(*o_.outlier_factor * mean)),
-                  work_.end());
-      const std::size_t removed = before - work_.size();
-      // CGAL's score: the root mean square of the distances to the k neighbours.
-      text = std::to_string(removed) + (removed == 1 ? " outlier" : " outliers") +
-             " removed (root mean square distance to 24 neighbours above " + format_number(*o_.outlier_factor) +
-             " x the points' mean distance to 24 neighbours, " + format_number(mean) + ")";
-    }
+      text = op::remove_outliers_beyond(work_, *o_.outlier_factor);
     if(o_.simplify_factor && work_.size() > 6)
-    {
-      const double spacing = CGAL::compute_average_spacing<Concurrency>(work_, 6, np);
-      const std::size_t before = work_.size();
-      work_.erase(CGAL::grid_simplify_point_set(work_, *o_.simplify_factor * spacing, np), work_.end());
-      text += (text.empty() ? "" : "; ") + std::to_string(before - work_.size()) +
-              " removed by the grid of cell " + format_number(*o_.simplify_factor * spacing);
-    }
+      text += (text.empty() ? "" : "; ") + op::simplify_by_grid(work_, *o_.simplify_factor);
     bar_.finish();
     // What is left must still be a surface for the normals, as read_input() asks of INPUT.
     const std::size_t needed = o_.normals == op::Normals::jet ? 6 : 3;
@@ -266,39 +173,10 @@ private:
       throw op::Error(options + " left " + std::to_string(left.size()) + " of the " + std::to_string(finite_before) +
                       " points with finite coordinates, too few to span a surface (at least " +
                       std::to_string(needed) + " not on a line): use a larger factor");
-    keep_only_work_and_non_finite();
+    size_ = op::keep_only(size_, work_, non_finite_, file_points_);
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if(!o_.reconstruct.empty())
       op::check_reconstructible(left, "the set of points left by thinning");
-  }
-
-  /// After points were left out of work_: INPUT's points are those of work_ and non_finite_,
-  /// renumbered in INPUT's order, and file_points_ keeps only those.
-  void keep_only_work_and_non_finite()
-  {
-    std::vector<std::size_t> new_index(size_, std::size_t(-1));
-    for(const Entry& e : work_)
-      new_index[std::get<2>(e)] = 0;
-    for(const Entry& e : non_finite_)
-      new_index[std::get<2>(e)] = 0;
-    std::size_t count = 0;
-    for(std::size_t& index : new_index)
-      if(index == 0)
-        index = count++;
-    std::sort(work_.begin(), work_.end(),
-              [](const Entry& a, const Entry& b) { return std::get<2>(a) < std::get<2>(b); });
-    for(Entry& e : work_)
-      std::get<2>(e) = new_index[std::get<2>(e)];
-    for(Entry& e : non_finite_)
-      std::get<2>(e) = new_index[std::get<2>(e)];
-    // A freshly read Point_set_3's index is the point's place in INPUT.
-    file_points_.remove(std::stable_partition(file_points_.begin(), file_points_.end(),
-                                              [&new_index](op::Point_set::Index i) {
-                                                return new_index[std::size_t(i)] != std::size_t(-1);
-                                              }),
-                        file_points_.end());
-    file_points_.collect_garbage();
-    size_ = count;
   }
 
   void estimate_normals()
@@ -356,22 +234,7 @@ private:
                text + ": " + std::to_string(oriented_) + (o_.method == op::Method::none ? " kept, " : " oriented, ") +
                  std::to_string(unoriented) + " unoriented");
     if(unoriented > 0)
-    {
-      // Why, for each cause that applies.
-      std::string causes;
-      const auto cause = [&causes](std::size_t count, const std::string& why) {
-        if(count > 0)
-          causes += (causes.empty() ? "" : ", ") + std::to_string(count) + " " + why;
-      };
-      cause(non_finite, "with non-finite coordinates");
-      cause(without_normal, "with a zero or non-finite normal");
-      cause(unoriented > non_finite + without_normal ? unoriented - non_finite - without_normal : 0,
-            "that the method left unoriented");
-      log_.warning(std::to_string(unoriented) + " point" + (unoriented > 1 ? "s" : "") +
-                   " could not be oriented (" + causes + "): " +
-                   (o_.drop_unoriented ? "left out of OUTPUT (--drop-unoriented)"
-                                       : "written in place with the normal 0 0 0 (--drop-unoriented leaves them out)"));
-    }
+      log_.warning(op::unoriented_note(unoriented, non_finite, without_normal, o_.drop_unoriented));
   }
 
   /// Returns the orient stage's description.
@@ -379,18 +242,8 @@ private:
   {
     bar_.start("orient");
     std::vector<int> votes(size_, 0);
-    const auto np = CGAL::parameters::number_of_neighbors(o_.neighbors)
-                      .point_map(Point_map())
-                      .normal_map(Normal_map())
-                      .confidence_map(Vote_map{&votes})
-                      .number_of_viewcube_viewpoints(o_.viewpoint_count)
-                      .attraction_weight(o_.attraction_weight)
-                      .hpr_radius_exponent(o_.hpr_exponent)
-                      .confidence_weight_scales(o_.confidence_scales)
-                      .maximum_number_of_solved_points(o_.solved_points)
-                      .callback(progress());
-    with_optional_parameters(np, o_, scanners_, [&](const auto& full_np) {
-      const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work_, full_np);
+    op::with_orienter_parameters(o_, scanners_, votes, progress(), [&](const auto& np) {
+      const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work_, np);
       oriented_ = std::size_t(first_unoriented - work_.begin());
     });
     bar_.finish();
@@ -446,35 +299,14 @@ private:
     stage_ = "writing OUTPUT";
     const Stopwatch watch;
     // file_points_ is INPUT in its order, as points_: the normals and votes go in place.
-    if(!file_points_.has_normal_map())
-      file_points_.add_normal_map();
-    op::Point_set::Property_map<int> confidence;
-    if(o_.confidence)
-      confidence = file_points_.add_property_map<int>("confidence", 0).first;
-    auto it = file_points_.begin();
-    for(const Entry& e : points_)
-    {
-      file_points_.normal(*it) = std::get<1>(e);
-      if(o_.confidence)
-        confidence[*it] = std::get<3>(e);
-      ++it;
-    }
-    if(o_.drop_unoriented)
-      file_points_.remove(std::stable_partition(file_points_.begin(), file_points_.end(),
-                                                [this](op::Point_set::Index i) {
-                                                  return file_points_.normal(i) != CGAL::NULL_VECTOR;
-                                                }),
-                          file_points_.end());
+    op::put_normals(points_, o_.confidence, o_.drop_unoriented, file_points_);
     const std::string extension = op::internal::lower_extension(o_.output);
     bar_.start_untold("write");
-    write_points(output_temp_, extension, file_points_, o_.ascii);
+    op::write_points(output_temp_, extension, file_points_, o_.ascii);
     bar_.finish();
     staged_.commit(o_.output);
     log_.stage("write", watch.seconds(),
-               o_.output + ": " +
-                 (extension == "ply" ? std::string(o_.ascii ? "ASCII" : "binary") + " PLY" : std::string("text")) +
-                 ", " + std::to_string(file_points_.size()) + " points with normals" +
-                 (o_.confidence ? " and confidence" : "") + kept_properties(extension));
+               o_.output + ": " + op::output_summary(file_points_, extension, o_.ascii, o_.confidence));
   }
 
   void render()
@@ -504,15 +336,7 @@ private:
     const op::Render_result r = op::render_points(positions, normals, op::splat_radii(positions), settings, picture_temp_);
     bar_.finish();
     staged_.commit(o_.render);
-    char text[320];
-    const double covered = std::max<double>(1., double(r.front_pixels + r.back_pixels + r.unoriented_pixels));
-    std::snprintf(text, sizeof(text),
-                  "%dx%d, view %.3g,%.3g,%.3g, up %.3g,%.3g,%.3g; of the pixels drawn, %.1f %% show a normal "
-                  "towards the eye, %.1f %% away from it, %.1f %% an unoriented point",
-                  o_.width, o_.height, r.view[0], r.view[1], r.view[2], r.up[0], r.up[1], r.up[2],
-                  100. * double(r.front_pixels) / covered, 100. * double(r.back_pixels) / covered,
-                  100. * double(r.unoriented_pixels) / covered);
-    log_.stage("render", watch.seconds(), o_.render + ": " + text);
+    log_.stage("render", watch.seconds(), o_.render + ": " + op::render_summary(r, o_.width, o_.height));
   }
 
   void reconstruct()
@@ -568,18 +392,6 @@ private:
       if(std::get<1>(e) != CGAL::NULL_VECTOR)
         oriented.emplace_back(std::get<0>(e), std::get<1>(e));
     return oriented;
-  }
-
-  /// ", and INPUT's properties red, green, blue" for a PLY OUTPUT; empty when there are none.
-  std::string kept_properties(const std::string& extension) const
-  {
-    std::string names;
-    for(const std::string& name : file_points_.base().properties())
-      if(name != "index" && name != "point" && name != "normal" && (name != "confidence" || !o_.confidence))
-        names += (names.empty() ? "" : ", ") + name;
-    if(names.empty())
-      return std::string();
-    return extension == "ply" ? ", and INPUT's properties " + names : " (a PLY OUTPUT would keep INPUT's " + names + ")";
   }
 
   const op::Options& o_;

@@ -1,6 +1,8 @@
 # ctest cases of the orient_points example: they run the built tool on a
 # sampled sphere (written by test/tool/make_sphere.cpp) and compare what it
-# wrote with what it was given (test/tool/check_outputs.cpp).
+# wrote with what it was given (test/tool/check_outputs.cpp). Its command line
+# is unit-tested by test/tool/test_tool_options.cpp, which has every error of
+# the option parser; the cases here keep a few of them, as a process.
 #
 # Included from test/CMakeLists.txt:
 #   include(${PROJECT_SOURCE_DIR}/examples/orient_points_tests.cmake)
@@ -13,6 +15,12 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   target_link_libraries(orient_points_make_sphere PRIVATE CGAL::CGAL)
   add_executable(orient_points_check ${CMAKE_CURRENT_LIST_DIR}/../test/tool/check_outputs.cpp)
   target_link_libraries(orient_points_check PRIVATE CGAL::CGAL PNG::PNG)
+  add_executable(test_tool_options ${CMAKE_CURRENT_LIST_DIR}/../test/tool/test_tool_options.cpp)
+  target_include_directories(test_tool_options PRIVATE ${CMAKE_CURRENT_LIST_DIR})
+  target_link_libraries(test_tool_options PRIVATE CGAL::Orient_by_contraction_visibility GTest::gtest_main)
+  # NO_PRETTY_VALUES: the cases are named by their rows, not by the bytes of their parameters.
+  gtest_discover_tests(test_tool_options TEST_PREFIX orient_points.options. NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS orient_points)
 
   set(_orient_points_cases
     # Each output format keeps the points, their order and unit normals.
@@ -33,30 +41,23 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # stderr.
     summary quiet quiet_keeps_unoriented_note help
     # Errors: exit status 1, one error line on stderr (after the lines of the stages that ended), nothing written.
-    error_no_arguments error_missing_input error_input_is_folder error_empty_input error_garbage_xyz
-    error_garbage_ply error_truncated_ply error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_unknown_option error_missing_output
-    error_output_extension error_output_folder_missing error_two_inputs error_missing_value
-    error_neighbors_zero error_neighbors_one error_neighbors_text error_neighbors_negative
-    error_remove_outliers_zero error_simplify_text error_thinning_leaves_too_few error_normal_neighbors_small error_attraction_negative error_attraction_zero error_contraction_negative
-    error_contraction_text error_hpr_nan error_hpr_negative error_confidence_scales_zero error_solved_points_zero error_solved_points_text error_viewpoints_7 error_viewpoints_both
-    error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
-    error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_normals_unknown error_method_unknown error_mst_option_with_cv
-    error_cv_option_with_mst error_size_zero error_size_text error_view_zero error_size_without_render
-    error_trim_negative error_mesh_resolution_zero error_trim_without_reconstruct error_mesh_extension error_picture_extension error_confidence_xyz error_confidence_mst error_same_target
+    # Of the command line: a few, the others are in test_tool_options.
+    error_no_arguments error_unknown_option error_output_extension error_mesh_extension error_picture_extension
+    # Of the files and the points.
+    error_missing_input error_input_is_folder error_empty_input error_garbage_xyz error_garbage_ply error_truncated_ply
+    error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_output_folder_missing
+    error_thinning_leaves_too_few error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
+    error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_same_target
     error_output_is_input error_output_is_input_by_another_path error_mesh_is_input
     error_too_few_points_for_jet error_too_few_points_to_reconstruct error_points_all_equal
     error_points_on_a_line error_coplanar_reconstruct)
 
+  include(${CMAKE_CURRENT_LIST_DIR}/../test/tool/script_test.cmake)
   foreach(_case IN LISTS _orient_points_cases)
-    add_test(NAME orient_points.${_case}
-      COMMAND ${CMAKE_COMMAND}
-        -DCASE=${_case}
-        -DTOOL=$<TARGET_FILE:orient_points>
-        -DMAKE_SPHERE=$<TARGET_FILE:orient_points_make_sphere>
-        -DCHECK=$<TARGET_FILE:orient_points_check>
-        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/orient_points_tests/${_case}
-        -P ${CMAKE_CURRENT_LIST_FILE})
-    set_tests_properties(orient_points.${_case} PROPERTIES TIMEOUT 300 LABELS orient_points)
+    add_script_test(orient_points.${_case}
+      DEFINE CASE=${_case} TOOL=$<TARGET_FILE:orient_points> MAKE_SPHERE=$<TARGET_FILE:orient_points_make_sphere>
+             CHECK=$<TARGET_FILE:orient_points_check> WORK=${CMAKE_CURRENT_BINARY_DIR}/orient_points_tests/${_case}
+      PROPERTIES TIMEOUT 300 LABELS orient_points)
   endforeach()
   return()
 endif()
@@ -469,243 +470,9 @@ elseif(CASE STREQUAL "help")
     message(FATAL_ERROR "--help does not give the defaults:\n${out}")
   endif()
 
-# ---- cases that must fail -------------------------------------------------
+# ---- cases that must fail: orient_points_error_tests.cmake --------------
 elseif(CASE MATCHES "^error_")
-  sphere(sphere.xyz 1500)
-  set(IN "${WORK}/sphere.xyz")
-  set(targets -o "${OUT}" --reconstruct "${MESH}" --render "${PIC}")
-  set(expect "")
-  set(name "${CASE}")
-  string(REGEX REPLACE "^error_" "" name "${name}")
-  # The cases that give the sphere and every target, then options: name|options|what the error line says.
-  set(option_errors
-    "unknown_option|--frobnicate|unknown option '--frobnicate'"
-    "missing_value|--neighbors|--neighbors needs a value"
-    "neighbors_zero|--neighbors 0|--neighbors must be between 2"
-    "neighbors_one|--neighbors=1|--neighbors must be between 2"
-    "neighbors_text|--neighbors ten|--neighbors expects a whole number"
-    "neighbors_negative|--neighbors -3|--neighbors expects a whole number"
-    "remove_outliers_zero|--remove-outliers 0|--remove-outliers must be positive"
-    "thinning_leaves_too_few|--remove-outliers 0.01|--remove-outliers 0.01 left 0 of the 1500 points with finite coordinates, too few to span a surface"
-    "simplify_text|--simplify fine|--simplify expects a number"
-    "normal_neighbors_small|--normal-neighbors 4|at least 6 for jet"
-    "attraction_negative|--attraction-weight -2|--attraction-weight must be positive"
-    "attraction_zero|--attraction-weight 0|--attraction-weight must be positive"
-    "contraction_negative|--contraction-weight -0.5|--contraction-weight must be positive"
-    "contraction_text|--contraction-weight 0.5x|--contraction-weight expects a number"
-    "hpr_nan|--hpr-exponent nan|--hpr-exponent expects a number"
-    "confidence_scales_zero|--confidence-scales 1,0|--confidence-scales must list positive numbers"
-    "solved_points_zero|--solved-points 0|--solved-points must be between 1"
-    "solved_points_text|--solved-points some|--solved-points expects a whole number"
-    "hpr_negative|--hpr-exponent -1|--hpr-exponent must be positive"
-    "viewpoints_7|--viewpoints 7|--viewpoints must be 6, 14 or 26"
-    "normals_input_without_normals|--normals input|has no normals"
-    "normals_unknown|--normals magic|--normals must be jet, pca or input"
-    "method_unknown|--method magic|--method must be"
-    "mst_option_with_cv|--mst-neighbors 12|--mst-neighbors applies to --method mst only"
-    "cv_option_with_mst|--method mst --viewpoints 6|apply to --method contraction-visibility only"
-    "size_zero|--size 0x100|--size must be between 1"
-    "size_text|--size big|--size expects WxH"
-    "view_zero|--view 0,0,0|--view must not be the zero vector"
-    "trim_negative|--trim -1|--trim must not be negative"
-    "mesh_resolution_zero|--mesh-resolution 0|--mesh-resolution must be positive"
-    "confidence_mst|--method mst --confidence|--confidence needs --method contraction-visibility"
-  )
-  foreach(row IN LISTS option_errors)
-    string(REPLACE "|" ";" fields "${row}")
-    list(GET fields 0 row_name)
-    if(row_name STREQUAL name)
-      list(GET fields 1 options)
-      list(GET fields 2 expect)
-      separate_arguments(options UNIX_COMMAND "${options}")
-      set(args "${IN}" ${targets} ${options})
-    endif()
-  endforeach()
-  if(NOT expect STREQUAL "")
-    # from the table
-  elseif(name STREQUAL "no_arguments")
-    set(args)
-    set(expect "missing INPUT")
-  elseif(name STREQUAL "missing_input")
-    set(args "${WORK}/nothing.xyz" ${targets})
-    set(expect "No such file")
-  elseif(name STREQUAL "input_is_folder")
-    set(args "${WORK}" ${targets})
-    set(expect "folder")
-  elseif(name STREQUAL "empty_input")
-    file(WRITE "${WORK}/empty.xyz" "")
-    set(args "${WORK}/empty.xyz" ${targets})
-    set(expect "no point")
-  elseif(name STREQUAL "garbage_xyz")
-    file(WRITE "${WORK}/garbage.xyz" "hello world\nthis is no point set\n")
-    set(args "${WORK}/garbage.xyz" ${targets})
-    set(expect "cannot read INPUT")
-  elseif(name STREQUAL "garbage_ply")
-    file(WRITE "${WORK}/garbage.ply" "ply\nformat nonsense 7\nelement vertex 3\nend_header\n%%&&!!")
-    set(args "${WORK}/garbage.ply" ${targets})
-    set(expect "cannot read INPUT")
-  elseif(name STREQUAL "ply_property_before_element")
-    # Found by the fuzzer: CGAL 5.5's reader crashes on this header.
-    file(WRITE "${WORK}/no_element.ply" "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n")
-    set(args "${WORK}/no_element.ply" ${targets})
-    set(expect "a property before any element")
-  elseif(name STREQUAL "ply_mixed_coordinate_types")
-    # Found by the fuzzer: CGAL 5.5's reader crashes on this header too.
-    file(WRITE "${WORK}/mixed.ply" "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty uchar y\nproperty float z\nend_header\n0 0 0\n")
-    set(args "${WORK}/mixed.ply" ${targets})
-    set(expect "must all be float or all double")
-  elseif(name STREQUAL "truncated_ply")
-    sphere(whole.ply 1500 --normals outward --ascii)
-    file(READ "${WORK}/whole.ply" whole)
-    string(LENGTH "${whole}" length)
-    math(EXPR half "${length} / 2")
-    string(SUBSTRING "${whole}" 0 ${half} cut)
-    file(WRITE "${WORK}/cut.ply" "${cut}")
-    set(args "${WORK}/cut.ply" ${targets})
-    set(expect "cannot read INPUT")
-  elseif(name STREQUAL "input_extension")
-    file(COPY "${IN}" DESTINATION "${WORK}/copy")
-    file(RENAME "${WORK}/copy/sphere.xyz" "${WORK}/sphere.txt")
-    set(args "${WORK}/sphere.txt" ${targets})
-    set(expect "must end in .xyz, .pwn, .ply or .off")
-  elseif(name STREQUAL "missing_output")
-    set(args "${IN}" --reconstruct "${MESH}")
-    set(expect "missing -o OUTPUT")
-  elseif(name STREQUAL "output_extension")
-    set(args "${IN}" -o "${WORK}/out.txt" --render "${PIC}")
-    set(expect "must end in .ply, .xyz or .pwn")
-  elseif(name STREQUAL "output_folder_missing")
-    set(args "${IN}" -o "${WORK}/no/such/folder/out.ply" --render "${PIC}")
-    set(expect "cannot write OUTPUT")
-  elseif(name STREQUAL "two_inputs")
-    set(args "${IN}" "${IN}" ${targets})
-    set(expect "one INPUT expected")
-  elseif(name STREQUAL "viewpoints_both")
-    file(WRITE "${WORK}/views.xyz" "1 1 1\n")
-    set(args "${IN}" ${targets} --viewpoints 6 --viewpoints-file "${WORK}/views.xyz")
-    set(expect "not both")
-  elseif(name STREQUAL "viewpoints_file_missing")
-    set(args "${IN}" ${targets} --viewpoints-file "${WORK}/nothing.xyz")
-    set(expect "cannot read --viewpoints-file")
-  elseif(name STREQUAL "viewpoints_file_garbage")
-    file(WRITE "${WORK}/views.xyz" "1 1 1\n1 one 1\n")
-    set(args "${IN}" ${targets} --viewpoints-file "${WORK}/views.xyz")
-    set(expect "line 2")
-  elseif(name STREQUAL "viewpoints_file_empty")
-    file(WRITE "${WORK}/views.xyz" "# nothing\n\n")
-    set(args "${IN}" ${targets} --viewpoints-file "${WORK}/views.xyz")
-    set(expect "holds no viewpoint")
-  elseif(name STREQUAL "normals_input_colours")
-    sphere(colours.xyz 1500 --colours)
-    set(args "${WORK}/colours.xyz" ${targets} --normals input)
-    set(expect "has no normals (--normals input needs them): its columns 4-6 are colours")
-  elseif(name STREQUAL "confidence_of_another_type")
-    file(WRITE "${WORK}/float_confidence.ply" "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty float confidence\nend_header\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n")
-    set(args "${WORK}/float_confidence.ply" -o "${OUT}" --confidence)
-    set(expect "has a property \"confidence\" that is not an int")
-  elseif(name STREQUAL "size_without_render")
-    set(args "${IN}" -o "${OUT}" --size 100x100)
-    set(expect "need --render")
-  elseif(name STREQUAL "trim_without_reconstruct")
-    set(args "${IN}" -o "${OUT}" --trim 2)
-    set(expect "--mesh-resolution and --trim need --reconstruct")
-  elseif(name STREQUAL "mesh_extension")
-    set(args "${IN}" -o "${OUT}" --reconstruct "${WORK}/mesh.stl" --render "${PIC}")
-    set(expect "must end in .off, .ply or .obj")
-  elseif(name STREQUAL "picture_extension")
-    set(args "${IN}" -o "${OUT}" --reconstruct "${MESH}" --render "${WORK}/picture.jpg")
-    set(expect "must end in .png")
-  elseif(name STREQUAL "confidence_xyz")
-    set(args "${IN}" -o "${WORK}/out.xyz" --confidence --render "${PIC}")
-    set(expect "--confidence needs a .ply OUTPUT")
-  elseif(name STREQUAL "output_is_input")
-    # OUTPUT holds the sentinel, which the checks below find untouched.
-    set(args "${OUT}" -o "${OUT}")
-    set(expect "OUTPUT '${OUT}' is INPUT")
-  elseif(name STREQUAL "output_is_input_by_another_path")
-    get_filename_component(out_dir "${OUT}" DIRECTORY)
-    get_filename_component(out_name "${OUT}" NAME)
-    set(args "${out_dir}/./${out_name}" -o "${OUT}")
-    set(expect "is INPUT")
-  elseif(name STREQUAL "mesh_is_input")
-    sphere(points.ply 1500)
-    set(args "${WORK}/points.ply" -o "${OUT}" --reconstruct "${WORK}/points.ply")
-    set(expect "MESH '${WORK}/points.ply' is INPUT")
-  elseif(name STREQUAL "same_target")
-    set(args "${IN}" -o "${OUT}" --reconstruct "${OUT}" --render "${PIC}")
-    set(expect "is also the OUTPUT")
-  elseif(name STREQUAL "too_few_points_for_jet")
-    file(WRITE "${WORK}/few.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n")
-    set(args "${WORK}/few.xyz" -o "${OUT}" --render "${PIC}")
-    set(expect "jet fitting needs 6")
-  elseif(name STREQUAL "too_few_points_to_reconstruct")
-    # Checked as INPUT is read, before any file is written.
-    file(WRITE "${WORK}/few.xyz" "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 1\n1 0 1\n0 1 1\n1 1 0\n")
-    set(args "${WORK}/few.xyz" ${targets} --normals pca --normal-neighbors 4)
-    set(expect "needs at least 10 points, INPUT has 8")
-  elseif(name STREQUAL "points_all_equal")
-    string(REPEAT "1 2 3\n" 100 same)
-    file(WRITE "${WORK}/same.xyz" "${same}")
-    set(args "${WORK}/same.xyz" ${targets})
-    set(expect "are all equal")
-  elseif(name STREQUAL "points_on_a_line")
-    set(line "")
-    foreach(i RANGE 1 100)
-      string(APPEND line "${i} 0 0\n")
-    endforeach()
-    file(WRITE "${WORK}/line.xyz" "${line}")
-    set(args "${WORK}/line.xyz" ${targets})
-    set(expect "are on a line")
-  elseif(name STREQUAL "coplanar_reconstruct")
-    set(plane "")
-    foreach(i RANGE 1 12)
-      foreach(j RANGE 1 12)
-        string(APPEND plane "${i} ${j} 0\n")
-      endforeach()
-    endforeach()
-    file(WRITE "${WORK}/plane.xyz" "${plane}")
-    set(args "${WORK}/plane.xyz" ${targets})
-    set(expect "coplanar")
-  else()
-    message(FATAL_ERROR "unknown case ${CASE}")
-  endif()
-
-  file(WRITE "${OUT}" "${sentinel}")
-  run_tool(${args})
-  if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
-    message(FATAL_ERROR "expected a non-zero exit status, got '${rc}'")
-  endif()
-  # One line on stderr says what was wrong, after the summary lines of the stages that ended; nothing on stdout.
-  set(rest "${err}")
-  set(stage_lines "^((read|thin|normals|orient|write|render|reconstruct) +[0-9]+\\.[0-9][0-9] s [^\n]*\n)+")
-  if(rest MATCHES "${stage_lines}")
-    string(REGEX REPLACE "${stage_lines}" "" rest "${rest}")
-  endif()
-  string(REGEX REPLACE "\n$" "" line "${rest}")
-  if(line STREQUAL "" OR line MATCHES "\n" OR NOT err MATCHES "\n$")
-    message(FATAL_ERROR "expected stage lines and one error line on stderr, got:\n'${err}'")
-  endif()
-  if(NOT line MATCHES "^orient_points: error")
-    message(FATAL_ERROR "the line does not start with 'orient_points: error': ${line}")
-  endif()
-  string(FIND "${line}" "${expect}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "the line does not say '${expect}': ${line}")
-  endif()
-  if(NOT out STREQUAL "")
-    message(FATAL_ERROR "unexpected stdout: ${out}")
-  endif()
-  # Nothing created nor overwritten.
-  file(READ "${OUT}" content)
-  if(NOT content STREQUAL sentinel)
-    message(FATAL_ERROR "${OUT} was overwritten")
-  endif()
-  foreach(f "${MESH}" "${PIC}" "${WORK}/out.txt" "${WORK}/out.xyz" "${WORK}/mesh.stl" "${WORK}/picture.jpg")
-    if(EXISTS "${f}")
-      message(FATAL_ERROR "${f} was created")
-    endif()
-  endforeach()
-  expect_no_temporaries()
+  include(${CMAKE_CURRENT_LIST_DIR}/orient_points_error_tests.cmake)
 
 else()
   message(FATAL_ERROR "unknown case ${CASE}")

@@ -27,13 +27,12 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   add_executable(compile_fail_with_normal_map EXCLUDE_FROM_ALL ${_test_dir}/compile_fail/missing_normal_map.cpp)
   target_compile_definitions(compile_fail_with_normal_map PRIVATE WITH_NORMAL_MAP)
   target_link_libraries(compile_fail_with_normal_map PRIVATE CGAL::Orient_by_contraction_visibility)
+  include(${_test_dir}/tool/script_test.cmake)
   foreach(_case missing_normal_map with_normal_map)
-    add_test(NAME compile_fail.${_case}
-      COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONFIG=$<CONFIG>
-              -DBUILD_TARGET=compile_fail_${_case} -P ${CMAKE_CURRENT_LIST_FILE})
     # One build at a time in the build folder, whatever ctest -j says.
-    set_tests_properties(compile_fail.${_case} PROPERTIES TIMEOUT 600 LABELS compile_fail
-                         RESOURCE_LOCK build_folder)
+    add_script_test(compile_fail.${_case}
+      DEFINE BUILD_DIR=${CMAKE_BINARY_DIR} CONFIG=$<CONFIG> BUILD_TARGET=compile_fail_${_case}
+      PROPERTIES TIMEOUT 600 LABELS compile_fail RESOURCE_LOCK build_folder)
   endforeach()
   return()
 endif()

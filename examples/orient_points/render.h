@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <optional>
@@ -292,6 +293,20 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
   }
   internal::write_png(path, settings.width, settings.height, rgb);
   return result;
+}
+
+/// What the render stage's summary line says of a picture of `width` x `height`.
+inline std::string render_summary(const Render_result& r, int width, int height)
+{
+  char text[320];
+  const double covered = std::max<double>(1., double(r.front_pixels + r.back_pixels + r.unoriented_pixels));
+  std::snprintf(text, sizeof(text),
+                "%dx%d, view %.3g,%.3g,%.3g, up %.3g,%.3g,%.3g; of the pixels drawn, %.1f %% show a normal "
+                "towards the eye, %.1f %% away from it, %.1f %% an unoriented point",
+                width, height, r.view[0], r.view[1], r.view[2], r.up[0], r.up[1], r.up[2],
+                100. * double(r.front_pixels) / covered, 100. * double(r.back_pixels) / covered,
+                100. * double(r.unoriented_pixels) / covered);
+  return text;
 }
 
 } // namespace orient_points

@@ -130,6 +130,16 @@ private:
   std::string committed_;
 };
 
+/// Refuses a target that is INPUT, by the same or another path: writing it would lose the input.
+inline void check_not_input(const std::string& target, const std::string& what, const std::string& input)
+{
+  struct stat target_status, input_status;
+  const bool same_file = ::stat(target.c_str(), &target_status) == 0 && ::stat(input.c_str(), &input_status) == 0 &&
+                         target_status.st_dev == input_status.st_dev && target_status.st_ino == input_status.st_ino;
+  if(target == input || same_file)
+    throw Error(what + " '" + target + "' is INPUT; nothing was written");
+}
+
 } // namespace orient_points
 
 #endif // ORIENT_POINTS_STAGED_FILES_H

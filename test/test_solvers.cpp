@@ -306,10 +306,11 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
     Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
     std::vector<Vector> oriented;
     std::size_t scales_done = 0;
-    EXPECT_TRUE(internal::smooth_votes(counting, s.neighborhoods.graph, component, number_of_components, must_agree,
-                                       s.normals, internal::side_votes(s.normals, points, contracted, votes), 1.,
-                                       scales,
-                                       [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
+    const internal::Smoothing_domain domain{s.neighborhoods.graph, component, number_of_components, must_agree,
+                                            s.normals};
+    EXPECT_TRUE(internal::smooth_votes(counting, domain, internal::side_votes(s.normals, points, contracted, votes),
+                                       1., scales, [&](std::size_t) { return ++scales_done > 0; }, nullptr,
+                                       oriented));
     EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
     solves = counting.solves;
     return oriented;

@@ -6,381 +6,26 @@
 // A drop-in alternative to CGAL::mst_orient_normals(): the same range, the
 // same property maps, the normal map written in place, the same return
 // contract. The method is the paper's (Section 3), step by step; each step
-// lives in its own header under Orient_by_contraction_visibility/internal/.
+// lives in its own header under Orient_by_contraction_visibility/internal/,
+// composed in internal/method.h.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_H
 
 #include <CGAL/Orient_by_contraction_visibility/named_parameters.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/unique_points.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/settings.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/orientable_input.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/screened_laplacian_solver.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/contraction.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/hidden_point_removal.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/scanner_votes.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/open_pieces.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/undecided_pieces.h>
-#include <CGAL/Orient_by_contraction_visibility/internal/solved_subset.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/method.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <cstdlib>
-#include <functional>
-#include <optional>
-#include <stdexcept>
-#include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
-namespace Orient_by_contraction_visibility {
-
-/// Default parameters of the method, from the paper unless a comment says
-/// which measurement chose them.
-struct Defaults
-{
-  static constexpr std::size_t number_of_neighbors = 10; // Section 3.1; eq. 3 keeps k/2
-  static constexpr double attraction_weight = 2.;        // W_H, Section 3.1
-  static constexpr double contraction_factor = 1. / 5.;  // W_L = 1 / (5 E), Section 3.1
-  static constexpr double hpr_radius_exponent = 1.;      // gamma of HPR, see README's accuracy table
-  /// Scales alpha of the eq. 4 weights W(c) = alpha c^2 tried, the most
-  /// self-consistent result kept (see consistency_selection.h). {1} is the
-  /// paper's formulation. On 16 CGAL meshes x {clean, 0.5 %, 1 % noise},
-  /// 30K points, PCA k = 18 normals (doc/tuning.md), adding 0.01 lifted the
-  /// mean outward share from 89.6 % to 91.3 % (mst_orient_normals: 77.7 %) and
-  /// cut the cases more than half a point below mst_orient_normals from 9 to 5.
-  static std::vector<double> confidence_weight_scales() { return {1., 0.01}; }
-  /// Larger sets are solved on a subset this size and the signs carried to
-  /// the rest (solved_subset.h). 1M points sampled on CGAL's meshes, PCA
-  /// k = 18 normals, outward share with every point solved / 200K / 100K /
-  /// 50K solved: armadillo 99.9993 / 99.9999 / 99.9999 / 99.93 %, the thin
-  /// blade 99.985 / 99.979 / 99.982 / 99.82 %. Time on armadillo, 1M points
-  /// (doc/benchmark_results.md): 161.4 s every point solved, 6.09 s with
-  /// 100K; mst_orient_normals 20.6 s.
-  static constexpr std::size_t maximum_number_of_solved_points = 100000;
-  /// Pieces on which the viewcube's face centres and its corners, each voting
-  /// alone, agree on less than this share of the points are oriented by a
-  /// minimum spanning tree (undecided_pieces.h); 0 never does. With 0.8, on
-  /// 30K points, PCA k = 18 normals, clean / 0.5 % / 1 % noise (doc/tuning.md,
-  /// "Pieces the viewpoints do not decide"): 50 meshes not in the tuning table,
-  /// mean 86.01 -> 88.00 % (mst_orient_normals 84.49 %), cases more than half a
-  /// point below it 19 -> 9; the tuning table's 48 cases 91.28 -> 91.48 %, 5 -> 3.
-  /// Not the default: it doubles the time on noisy input (bunny00 at 1 % noise
-  /// 4.53 -> 8.96 s) and loses up to 44 points on cases it sends to the tree.
-  static constexpr double viewpoint_agreement_threshold = 0.;
-  /// Share of the points (at least 10,000) that the hidden point removal of
-  /// each viewpoint sees, each view its own sample (visibility_voting.h); the
-  /// votes are scaled by its inverse. 1: every view sees every point, as in
-  /// the paper; lower shares lose up to 19 points (doc/tuning.md, "Samples of
-  /// the views").
-  static constexpr double view_sample_share = 1.;
-  static constexpr std::size_t number_of_viewcube_viewpoints = 14; // Section 3.2
-};
-
-namespace internal {
-
-/// Appends the sensor position of `key` (non-finite coordinates: no sensor vote).
-template <typename ViewpointMap, typename Key>
-void read_sensor(const ViewpointMap& viewpoint_map, const Key& key, std::vector<std::array<double, 3> >& sensors)
-{
-  sensors.push_back(coordinates(get(viewpoint_map, key)));
-}
-template <typename Key>
-void read_sensor(internal_np::Param_not_found, const Key&, std::vector<std::array<double, 3> >&) {}
-
-template <typename ConfidenceMap, typename Key>
-void put_confidence(const ConfidenceMap& confidence_map, Key& key, int vote)
-{
-  put(confidence_map, key, vote);
-}
-template <typename Key>
-void put_confidence(internal_np::Param_not_found, Key&, int) {}
-
-/// Receives the intermediate results of the method (for figures and
-/// debugging): a stage name ("input", "contracted", "voted", "first
-/// smoothing", "solved", "output"), points in the normalized frame (the
-/// contracted ones for "contracted") and the normals at that stage. The
-/// stages up to "solved" see the solved points only; "output" sees every
-/// distinct point. "first smoothing" is reported for the first confidence
-/// weight scale only.
-typedef std::function<void(const char*, const std::vector<Point>&, const std::vector<Vector>&)> Stage_observer;
-
-/// Progress of the stages, as shares of a typical run's time.
-struct Progress
-{
-  std::function<bool(double)> callback;
-  bool report(double done) const { return !callback || callback(done); }
-};
-constexpr double neighborhoods_done = 0.08;
-constexpr double contraction_done = 0.15;
-constexpr double voting_done = 0.90;
-
-/// Steps 6-7 from the side votes (visibility_voting.h), each standing for `vote_scale` views (the
-/// inverse of the share of the points each view saw): for each scale of the confidence weights, the
-/// visibility-confidence-weighted smoothing (eq. 4), the majority-determined
-/// smoothing (eq. 5) and N_out = Flip(N_in, N_sm). Each piece keeps its most
-/// consistent result; once every piece has a result without disagreement
-/// the later scales, which could not replace it, are not solved.
-/// `scale_done(s)` is called after scale s and stops the smoothing
-/// (returning false) when it returns false.
-template <typename Solver>
-bool smooth_votes(Solver& solver, const Neighbor_graph& graph,
-                  const std::vector<std::size_t>& component, std::size_t number_of_components,
-                  const std::vector<std::pair<std::size_t, std::size_t> >& must_agree,
-                  const std::vector<Vector>& input_normals, const std::vector<double>& votes, double vote_scale,
-                  const std::vector<double>& confidence_weight_scales,
-                  const std::function<bool(std::size_t)>& scale_done,
-                  const std::function<void(const std::vector<Vector>&)>& first_smoothing,
-                  std::vector<Vector>& oriented)
-{
-  const std::vector<Vector> voted = orient_by_side_votes(input_normals, votes);
-  const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
-  // W(c) = alpha c^2 of the vote c * vote_scale the views would have given all together.
-  const double vote_weight = vote_scale * vote_scale;
-  std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
-  std::vector<Vector> previous_smoothed;
-  oriented = input_normals;
-  for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
-  {
-    if (std::all_of(fewest_disagreements.begin(), fewest_disagreements.end(), [](std::size_t c) { return c == 0; }))
-    {
-      if (!scale_done(s))
-        return false;
-      continue;
-    }
-    std::vector<double> weights(visibility);
-    for (double& w : weights)
-      w *= confidence_weight_scales[s] * vote_weight;
-    // The previous scale's smoothing is closer to this one than the votes are.
-    std::vector<Vector> smoothed;
-    if (!smooth_normals(solver, voted, weights, smoothed, previous_smoothed.empty() ? nullptr : &previous_smoothed))
-      smoothed = voted;
-    previous_smoothed = smoothed;
-    const std::vector<Vector> consistent = flip(input_normals, smoothed);
-    if (s == 0 && first_smoothing)
-      first_smoothing(consistent);
-    std::vector<Vector> majority_smoothed;
-    if (!smooth_from_majority(solver, consistent, majority_points(graph, consistent, component, number_of_components),
-                              majority_smoothed))
-      majority_smoothed = consistent;
-    const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
-    const std::vector<std::size_t> count = disagreements(must_agree, candidate, component, number_of_components);
-    for (std::size_t i = 0; i < input_normals.size(); ++i)
-      if (count[component[i]] < fewest_disagreements[component[i]])
-        oriented[i] = candidate[i];
-    for (std::size_t c = 0; c < number_of_components; ++c)
-      fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
-    if (!scale_done(s))
-      return false;
-  }
-  return true;
-}
-
-/// Viewpoints of the method and, for the optional check of undecided pieces
-/// (undecided_pieces.h), the group of each and the agreement threshold (0: no check).
-struct Visibility_setup
-{
-  std::vector<Point> viewpoints;
-  bool viewpoints_are_scanners = false; // given by the user: they also vote by facing (scanner_votes.h)
-  std::vector<Point> sensors;           // the sensor position of each point, or empty
-  std::vector<std::size_t> viewpoint_group;
-  double agreement_threshold = 0.;
-  double sample_share = 1.; // requested share of the points each view sees
-};
-
-/// The method on orientable points in the normalized frame: N_out, and the votes.
-template <typename ConcurrencyTag, typename SolverTraits>
-bool orient_normalized(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
-                       std::size_t number_of_neighbors, double attraction_weight, double contraction_factor,
-                       const double* contraction_weight, const Visibility_setup& visibility,
-                       double hpr_radius_exponent, const std::vector<double>& confidence_weight_scales,
-                       const SolverTraits& solver_traits, const Progress& progress,
-                       const Stage_observer& observe, std::vector<Vector>& oriented, std::vector<int>& votes)
-{
-  const auto report = [&](const char* stage, const std::vector<Point>& where, const std::vector<Vector>& normals) {
-    if (observe)
-      observe(stage, where, normals);
-  };
-  report("input", points, input_normals);
-  // Neighbourhoods with the tangential-favoured filter (eq. 3) and their Laplacian.
-  const Neighborhoods neighborhoods =
-    tangential_neighborhoods<ConcurrencyTag>(points, input_normals, number_of_neighbors);
-  std::size_t number_of_components = 0;
-  const std::vector<std::size_t> component = label_components(
-    neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
-  auto solver = screened_laplacian_solver(combinatorial_laplacian(neighborhoods.graph), solver_traits,
-                                          mean_edge_slope(neighborhoods.graph, points, input_normals),
-                                          std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
-  if (!progress.report(neighborhoods_done))
-    return false;
-
-  // One contraction (eq. 1-2). Without any extent (all points coincide) nothing moves.
-  std::vector<Point> contracted(points);
-  const double w_l = contraction_weight ? *contraction_weight : contraction_factor / neighborhoods.mean_extent;
-  if (neighborhoods.mean_extent > 0. && std::isfinite(w_l) && w_l > 0.)
-    if (!contract_points(solver, points, w_l, attraction_weight, contracted))
-      contracted = points;
-  report("contracted", contracted, input_normals);
-  if (!progress.report(contraction_done))
-    return false;
-
-  // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
-  const std::vector<Point>& viewpoints = visibility.viewpoints;
-  const std::size_t views = viewpoints.size() * (visibility.viewpoints_are_scanners ? 2 : 1);
-  const auto views_done_after = [&](std::size_t before) {
-    return [&, before](std::size_t done) {
-      return progress.report(contraction_done +
-                             (voting_done - contraction_done) * double(before + done) / double(views));
-    };
-  };
-  // With a single viewpoint there is no second group to compare with.
-  const bool check_undecided = visibility.agreement_threshold > 0. && viewpoints.size() >= 2;
-  std::vector<std::vector<int> > group_votes;
-  const double sample_share = view_share(points.size(), visibility.sample_share);
-  // Without scanner positions, pieces that the viewcube sees from both sides are voted from one side.
-  const bool find_open_pieces = !visibility.viewpoints_are_scanners && visibility.sensors.empty();
-  std::optional<Sides_seen> sides_seen;
-  if (find_open_pieces)
-    sides_seen.emplace(points, input_normals, component, number_of_components, viewpoints);
-  if (!visibility_votes<ConcurrencyTag>(
-        points, contracted, viewpoints, hpr_radius_exponent, sample_share, views_done_after(0), votes,
-        visibility.viewpoint_group, check_undecided ? &group_votes : nullptr,
-        [&](std::size_t view, const std::vector<char>& visible) {
-          if (sides_seen)
-            sides_seen->add_view(view, visible);
-        }))
-    return false;
-  std::vector<int> facing;
-  if (visibility.viewpoints_are_scanners &&
-      !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, hpr_radius_exponent,
-                                    views_done_after(viewpoints.size()), facing))
-    return false;
-  // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
-  const double facing_weight = double(viewpoints.size()) * sample_share;
-  const std::vector<char> open = sides_seen ? sides_seen->open_pieces() : std::vector<char>();
-  const auto with_facing = [&](const std::vector<int>& contraction_votes) {
-    std::vector<double> side = side_votes(input_normals, points, contracted, contraction_votes);
-    add_facing_votes(input_normals, points, facing, visibility.sensors, facing_weight, side);
-    if (!open.empty())
-      sides_seen->vote_from_upper_side(open, facing_weight, side);
-    return side;
-  };
-  const std::vector<double> side = with_facing(votes);
-  if (observe)
-    observe("voted", points, orient_by_side_votes(input_normals, side));
-
-  // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
-  const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
-    reliable_edges(neighborhoods.graph, points, input_normals);
-  // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
-  const std::size_t steps = confidence_weight_scales.size() * (check_undecided ? 3 : 1) + (check_undecided ? 1 : 0);
-  std::size_t steps_done = 0;
-  const auto step_done = [&] {
-    return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
-  };
-  const auto scale_done = [&](std::size_t) { return step_done(); };
-  if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree,
-                    input_normals, side, 1. / sample_share, confidence_weight_scales, scale_done,
-                    [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
-    return false;
-  if (!open.empty())
-    turn_to_convex_side(points, contracted, component, open, oriented);
-
-  // Optional: pieces on which the two viewpoint groups disagree are propagated.
-  if (check_undecided && group_votes.size() == 2)
-  {
-    std::array<std::vector<Vector>, 2> group_oriented;
-    for (std::size_t g = 0; g < 2; ++g)
-      if (!smooth_votes(solver, neighborhoods.graph, component, number_of_components, must_agree,
-                        input_normals, with_facing(group_votes[g]), 1. / sample_share, confidence_weight_scales,
-                        scale_done,
-                        nullptr, group_oriented[g]))
-        return false;
-    const std::vector<double> agreement =
-      agreement_per_piece(group_oriented[0], group_oriented[1], component, number_of_components);
-    std::vector<std::vector<std::size_t> > undecided(number_of_components);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (agreement[component[i]] < visibility.agreement_threshold)
-        undecided[component[i]].push_back(i);
-    for (const std::vector<std::size_t>& piece : undecided)
-      orient_piece_by_spanning_tree(points, input_normals, piece, oriented);
-    if (!step_done())
-      return false;
-  }
-  report("solved", points, oriented);
-  return true;
-}
-
-/// The viewpoints a user gave, in the input's coordinates; empty for the
-/// default viewcube, which is placed in the normalized frame.
-template <typename ViewpointRange>
-std::vector<std::array<double, 3> > given_viewpoints(const ViewpointRange& range)
-{
-  std::vector<std::array<double, 3> > viewpoints;
-  for (const auto& v : range)
-  {
-    viewpoints.push_back(coordinates(v));
-    if (!is_finite(viewpoints.back()))
-      throw std::invalid_argument("orient_by_contraction_visibility: a viewpoint has a non-finite coordinate");
-  }
-  if (viewpoints.empty())
-    throw std::invalid_argument("orient_by_contraction_visibility: the viewpoint range is empty");
-  return viewpoints;
-}
-
-inline std::vector<std::array<double, 3> > given_viewpoints(internal_np::Param_not_found) { return {}; }
-
-/// The viewpoints in the normalized frame: the given ones mapped to it, or the viewcube of that size.
-inline std::vector<Point> normalized_viewpoints(const std::vector<std::array<double, 3> >& given,
-                                                std::size_t viewcube_size, const Normalized_frame& frame)
-{
-  if (given.empty())
-    return viewcube_viewpoints(viewcube_size);
-  std::vector<Point> viewpoints;
-  for (const std::array<double, 3>& c : given)
-  {
-    viewpoints.push_back(frame.to_normalized(c[0], c[1], c[2]));
-    if (!is_finite(coordinates(viewpoints.back())))
-      throw std::invalid_argument("orient_by_contraction_visibility: a viewpoint is too far from the points");
-  }
-  return viewpoints;
-}
-
-template <typename ScaleRange>
-std::vector<double> to_scales(const ScaleRange& range)
-{
-  std::vector<double> scales;
-  for (const auto& s : range)
-  {
-    if (!(std::isfinite(double(s)) && double(s) > 0.))
-      throw std::invalid_argument("orient_by_contraction_visibility: confidence_weight_scales must be positive and finite");
-    scales.push_back(double(s));
-  }
-  if (scales.empty())
-    throw std::invalid_argument("orient_by_contraction_visibility: confidence_weight_scales is empty");
-  return scales;
-}
-
-inline void check_parameter(bool valid, const char* message)
-{
-  if (!valid)
-    throw std::invalid_argument(std::string("orient_by_contraction_visibility: ") + message);
-}
-
-} // namespace internal
-} // namespace Orient_by_contraction_visibility
 
 /**
    \ingroup PkgOrientByContractionVisibility
@@ -616,188 +261,39 @@ template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
 typename PointRange::iterator
 orient_by_contraction_visibility(PointRange& points, const NamedParameters& np = parameters::default_values())
 {
-  namespace oriented = CGAL::Orient_by_contraction_visibility;
-  using oriented::internal::Point;
-  using oriented::internal::Vector;
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-
+  namespace oriented = CGAL::Orient_by_contraction_visibility::internal;
   typedef Point_set_processing_3_np_helper<PointRange, NamedParameters> NP_helper;
-  typedef typename NP_helper::Point_map PointMap;
-  typedef typename NP_helper::Normal_map NormalMap;
-  typedef typename NP_helper::Geom_traits Geom_traits;
-  typedef typename Geom_traits::FT FT;
-  typedef typename Geom_traits::Vector_3 Vector_3;
-  typedef oriented::internal::Default_sparse_linear_solver Default_solver;
+  typedef oriented::Default_sparse_linear_solver Default_solver;
   typedef typename internal_np::Lookup_named_param_def<internal_np::sparse_linear_solver_t, NamedParameters,
                                                        Default_solver>::reference Solver_traits;
-  typedef typename std::decay<Solver_traits>::type Solver_traits_type;
   static_assert(NP_helper::has_normal_map(),
                 "orient_by_contraction_visibility needs a normal_map named parameter: the normals to orient");
 
-  // Parameters: checked before anything is touched.
-  const PointMap point_map = NP_helper::get_point_map(points, np);
-  const NormalMap normal_map = NP_helper::get_normal_map(points, np);
-  const auto k = choose_parameter(get_parameter(np, internal_np::number_of_neighbors),
-                                  oriented::Defaults::number_of_neighbors);
-  const double attraction_weight = choose_parameter(get_parameter(np, internal_np::attraction_weight),
-                                                    oriented::Defaults::attraction_weight);
-  const bool has_contraction_weight =
-    !parameters::is_default_parameter<NamedParameters, internal_np::contraction_weight_t>::value;
-  const double contraction_weight =
-    choose_parameter(get_parameter(np, internal_np::contraction_weight), 1.);
-  const double hpr_radius_exponent = choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent),
-                                                      oriented::Defaults::hpr_radius_exponent);
-  oriented::internal::Visibility_setup visibility;
-  const std::vector<std::array<double, 3> > given_viewpoints =
-    oriented::internal::given_viewpoints(get_parameter(np, internal_np::viewpoints));
-  const std::size_t viewcube_size = choose_parameter(get_parameter(np, internal_np::number_of_viewcube_viewpoints),
-                                                     oriented::Defaults::number_of_viewcube_viewpoints);
-  oriented::internal::check_parameter(viewcube_size == 6 || viewcube_size == 14 || viewcube_size == 26,
-                                      "number_of_viewcube_viewpoints must be 6, 14 or 26");
-  visibility.viewpoint_group = oriented::internal::viewpoint_groups(
-    given_viewpoints.empty() ? oriented::internal::viewcube_viewpoints(viewcube_size).size() : given_viewpoints.size(),
-    given_viewpoints.empty());
-  visibility.viewpoints_are_scanners = !given_viewpoints.empty();
-  visibility.agreement_threshold = choose_parameter(get_parameter(np, internal_np::viewpoint_agreement_threshold),
-                                                    oriented::Defaults::viewpoint_agreement_threshold);
-  visibility.sample_share = choose_parameter(get_parameter(np, internal_np::view_sample_share),
-                                             oriented::Defaults::view_sample_share);
-  const std::vector<double> confidence_weight_scales = oriented::internal::to_scales(
-    choose_parameter(get_parameter(np, internal_np::confidence_weight_scales),
-                     oriented::Defaults::confidence_weight_scales()));
-  oriented::internal::check_parameter(k >= 1, "number_of_neighbors must be at least 1");
-  oriented::internal::check_parameter(std::isfinite(attraction_weight) && attraction_weight > 0.,
-                                      "attraction_weight must be positive and finite");
-  oriented::internal::check_parameter(std::isfinite(contraction_weight) && contraction_weight > 0.,
-                                      "contraction_weight must be positive and finite");
-  oriented::internal::check_parameter(std::isfinite(hpr_radius_exponent),
-                                      "hpr_radius_exponent must be finite");
-  oriented::internal::check_parameter(visibility.agreement_threshold >= 0. && visibility.agreement_threshold <= 1.,
-                                      "viewpoint_agreement_threshold must be in [0, 1]");
-  oriented::internal::check_parameter(visibility.sample_share > 0. && visibility.sample_share <= 1.,
-                                      "view_sample_share must be in (0, 1]");
-  const auto maximum_solved = choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
-                                               oriented::Defaults::maximum_number_of_solved_points);
-  oriented::internal::check_parameter(maximum_solved >= 1, "maximum_number_of_solved_points must be at least 1");
+  // Parameters, read and checked before anything is touched (settings.h).
+  const oriented::Settings settings = oriented::read_settings(np);
+  const typename NP_helper::Point_map point_map = NP_helper::get_point_map(points, np);
+  const typename NP_helper::Normal_map normal_map = NP_helper::get_normal_map(points, np);
   const Default_solver default_solver;
-  const Solver_traits_type solver_traits =
-    choose_parameter(parameters::get_parameter_reference(np, internal_np::sparse_linear_solver), default_solver);
-  const oriented::internal::Progress progress{
-    choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>())};
-  const oriented::internal::Stage_observer observe =
-    choose_parameter(get_parameter(np, internal_np::stage_observer), oriented::internal::Stage_observer());
+  const typename std::decay<Solver_traits>::type solver_traits =
+    parameters::choose_parameter(parameters::get_parameter_reference(np, internal_np::sparse_linear_solver),
+                                 default_solver);
 
-  // Read the orientable points, in range order, and their sensors when given.
-  typedef typename internal_np::Lookup_named_param_def<internal_np::viewpoint_map_t, NamedParameters,
-                                                       internal_np::Param_not_found>::type Viewpoint_map;
-  const Viewpoint_map viewpoint_map = get_parameter(np, internal_np::viewpoint_map);
-  std::vector<std::array<double, 3> > coordinates, sensors;
-  std::vector<Vector> input_normals;
-  for (const auto& element : points)
-  {
-    const auto& p = get(point_map, element);
-    const auto& n = get(normal_map, element);
-    Vector unit;
-    if (oriented::internal::orientable_normal(p, n, unit))
-    {
-      coordinates.push_back(oriented::internal::coordinates(p));
-      input_normals.push_back(unit);
-      oriented::internal::read_sensor(viewpoint_map, element, sensors);
-    }
-  }
+  // The points that can be oriented (finite coordinates, a finite non-zero normal), in range order.
+  const oriented::Orientable_input input = oriented::read_orientable_input(
+    points, point_map, normal_map, parameters::get_parameter(np, internal_np::viewpoint_map));
 
-  std::vector<Vector> oriented_normals;
+  // Steps 1-7 of the paper on them (method.h).
+  std::vector<oriented::Vector> oriented_normals;
   std::vector<int> votes;
-  if (!coordinates.empty())
-  {
-    // Exact duplicates are oriented once, by their first copy.
-    std::vector<std::size_t> representative;
-    const std::size_t locations = oriented::internal::merge_duplicates(coordinates, representative);
-    std::vector<std::array<double, 3> > unique_coordinates(locations), unique_sensors(sensors.empty() ? 0 : locations);
-    std::vector<Vector> unique_normals(locations);
-    for (std::size_t i = coordinates.size(); i-- > 0;)
-    {
-      unique_coordinates[representative[i]] = coordinates[i];
-      unique_normals[representative[i]] = input_normals[i];
-      if (!sensors.empty())
-        unique_sensors[representative[i]] = sensors[i];
-    }
-    // Step 1: the normalized frame.
-    const oriented::internal::Normalized_frame frame = oriented::internal::normalized_frame(unique_coordinates);
-    std::vector<Point> normalized;
-    normalized.reserve(locations);
-    for (const std::array<double, 3>& c : unique_coordinates)
-      normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
-    visibility.viewpoints = oriented::internal::normalized_viewpoints(given_viewpoints, viewcube_size, frame);
-    // Steps 2-7, on a subset of a large set (solved_subset.h).
-    const std::vector<std::size_t> solved =
-      oriented::internal::solved_subset(unique_coordinates, std::size_t(maximum_solved));
-    const bool all_solved = solved.size() == locations;
-    std::vector<Point> subset_points;
-    std::vector<Vector> subset_normals;
-    for (std::size_t i = 0; !all_solved && i < solved.size(); ++i)
-    {
-      subset_points.push_back(normalized[solved[i]]);
-      subset_normals.push_back(unique_normals[solved[i]]);
-    }
-    for (std::size_t i = 0; !unique_sensors.empty() && i < solved.size(); ++i)
-    {
-      const std::array<double, 3>& c = unique_sensors[solved[i]];
-      visibility.sensors.push_back(frame.to_normalized(c[0], c[1], c[2]));
-    }
-    // Progress: solving takes most of a large set's time, carrying the rest.
-    const double solving_share = all_solved ? 1. : 0.9;
-    const oriented::internal::Progress solving_progress{
-      [&](double done) { return progress.report(solving_share * done); }};
-    std::vector<Vector> solved_oriented;
-    std::vector<int> solved_votes;
-    if (!oriented::internal::orient_normalized<ConcurrencyTag>(
-          all_solved ? normalized : subset_points, all_solved ? unique_normals : subset_normals, std::size_t(k),
-          attraction_weight, oriented::Defaults::contraction_factor,
-          has_contraction_weight ? &contraction_weight : nullptr, visibility, hpr_radius_exponent,
-          confidence_weight_scales, solver_traits, solving_progress, observe, solved_oriented, solved_votes))
-      return points.begin();
-    std::vector<Vector> unique_oriented;
-    std::vector<int> unique_votes;
-    if (!oriented::internal::carry_orientation<ConcurrencyTag>(
-          normalized, unique_normals, solved, solved_oriented, solved_votes, std::size_t(k),
-          [&](double done) { return progress.report(solving_share + (1. - solving_share) * done); },
-          unique_oriented, unique_votes))
-      return points.begin();
-    if (observe)
-      observe("output", normalized, unique_oriented);
-    std::vector<Vector> representative_oriented(coordinates.size());
-    votes.resize(coordinates.size());
-    for (std::size_t i = 0; i < coordinates.size(); ++i)
-    {
-      representative_oriented[i] = unique_oriented[representative[i]];
-      votes[i] = unique_votes[representative[i]];
-    }
-    oriented_normals = oriented::internal::flip(input_normals, representative_oriented);
-  }
+  if (!oriented::orient_orientable_points<ConcurrencyTag>(input, settings, solver_traits, oriented_normals, votes))
+    return points.begin();
 
-  // Write the oriented normals and votes, then pack the unorientable points at the end.
-  typedef typename internal_np::Lookup_named_param_def<internal_np::confidence_map_t, NamedParameters,
-                                                       internal_np::Param_not_found>::type Confidence_map;
-  const Confidence_map confidence_map = get_parameter(np, internal_np::confidence_map);
-  std::size_t next = 0;
-  for (auto& element : points)
-  {
-    const bool orientable = oriented::internal::is_orientable(get(point_map, element), get(normal_map, element));
-    if (orientable)
-    {
-      const Vector& n = oriented_normals[next];
-      put(normal_map, element, Vector_3(FT(n.x()), FT(n.y()), FT(n.z())));
-    }
-    oriented::internal::put_confidence(confidence_map, element, orientable ? votes[next] : 0);
-    if (orientable)
-      ++next;
-  }
-  progress.report(1.);
-  return std::stable_partition(points.begin(), points.end(), [&](const auto& element) {
-    return oriented::internal::is_orientable(get(point_map, element), get(normal_map, element));
-  });
+  // N_out written in place, the points that could not be oriented moved to the end.
+  const auto first_unoriented = oriented::write_oriented<typename NP_helper::Geom_traits>(
+    points, point_map, normal_map, parameters::get_parameter(np, internal_np::confidence_map), input,
+    oriented_normals, votes);
+  settings.progress.report(1.);
+  return first_unoriented;
 }
 
 /**

@@ -9,12 +9,14 @@
 // outside CGAL cannot add members to it. This header derives a parameter pack
 // that has every CGAL member (generated from that same list, so nothing is
 // copied by hand) plus this package's own. A chain that starts with one of
-// this package's parameters, or with
-// `CGAL::parameters::orientation_parameters()`, accepts CGAL's and this
-// package's parameters in any order:
+// this package's parameters, with `CGAL::parameters::orientation_parameters()`,
+// or with `orientation_parameters(chain)` continuing any CGAL chain (a
+// Point_set_3's `parameters()` included), accepts CGAL's and this package's
+// parameters in any order:
 //
 //   CGAL::parameters::number_of_neighbors(10).point_map(pm).normal_map(nm)
 //                                            .viewpoints(scanner_positions)
+//   CGAL::parameters::orientation_parameters(point_set.parameters()).viewpoints(scanner_positions)
 //
 // CGAL's own functions read the pack unchanged: it is a
 // Named_function_parameters.
@@ -62,7 +64,34 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   {                                                                            \
     return Orientation_named_parameters<K, internal_np::X, self>(k, *this);    \
   }
+// Later CGAL versions declare some parameters of the list with these flavours
+// (compatibility with older names, parameters held by reference); each one is a
+// member here like any other. The names are only defined for the list's sake.
+#ifndef CGAL_add_named_parameter_with_compatibility
+#define CGAL_add_named_parameter_with_compatibility(X, Y, Z) CGAL_add_named_parameter(X, Y, Z)
+#define CGAL_add_named_parameter_with_compatibility_undef
+#endif
+#ifndef CGAL_add_named_parameter_with_compatibility_cref_only
+#define CGAL_add_named_parameter_with_compatibility_cref_only(X, Y, Z) CGAL_add_named_parameter(X, Y, Z)
+#define CGAL_add_named_parameter_with_compatibility_cref_only_undef
+#endif
+#ifndef CGAL_add_named_parameter_with_compatibility_ref_only
+#define CGAL_add_named_parameter_with_compatibility_ref_only(X, Y, Z) CGAL_add_named_parameter(X, Y, Z)
+#define CGAL_add_named_parameter_with_compatibility_ref_only_undef
+#endif
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#ifdef CGAL_add_named_parameter_with_compatibility_undef
+#undef CGAL_add_named_parameter_with_compatibility
+#undef CGAL_add_named_parameter_with_compatibility_undef
+#endif
+#ifdef CGAL_add_named_parameter_with_compatibility_cref_only_undef
+#undef CGAL_add_named_parameter_with_compatibility_cref_only
+#undef CGAL_add_named_parameter_with_compatibility_cref_only_undef
+#endif
+#ifdef CGAL_add_named_parameter_with_compatibility_ref_only_undef
+#undef CGAL_add_named_parameter_with_compatibility_ref_only
+#undef CGAL_add_named_parameter_with_compatibility_ref_only_undef
+#endif
   CGAL_add_named_parameter(number_of_neighbors_t, number_of_neighbors, number_of_neighbors)
   CGAL_add_named_parameter(attraction_weight_t, attraction_weight, attraction_weight)
   CGAL_add_named_parameter(contraction_weight_t, contraction_weight, contraction_weight)
@@ -93,6 +122,25 @@ inline Orientation_named_parameters<bool, internal_np::all_default_t>
 orientation_parameters()
 {
   return Orientation_named_parameters<bool, internal_np::all_default_t>();
+}
+
+/// \ingroup PkgOrientByContractionVisibility
+/// Continues a chain of CGAL's named parameters with this package's:
+/// `orientation_parameters(point_set.parameters()).viewpoints(v)`.
+/// \return the same parameters, as a chain that also holds this package's
+/// named parameters as member functions.
+template <typename T, typename Tag, typename Base>
+Orientation_named_parameters<T, Tag, Base>
+orientation_parameters(const Named_function_parameters<T, Tag, Base>& chain)
+{
+  return Orientation_named_parameters<T, Tag, Base>(chain.v, static_cast<const Base&>(chain));
+}
+
+template <typename T, typename Tag>
+Orientation_named_parameters<T, Tag>
+orientation_parameters(const Named_function_parameters<T, Tag, internal_np::No_property>& chain)
+{
+  return Orientation_named_parameters<T, Tag>(chain.v);
 }
 
 #define CGAL_add_orientation_parameter(X, Z)                                   \

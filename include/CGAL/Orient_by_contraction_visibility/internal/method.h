@@ -1,0 +1,272 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The method composed from its steps (paper, Section 3), each in its own
+// header: on the orientable points, exact duplicates are oriented once, the
+// points are normalized (step 1), the neighbourhoods, the contraction, the
+// visibility votes and the two smoothings (steps 2-7) run on at most
+// `maximum_number_of_solved_points` of them, and the signs are carried to the
+// others (solved_subset.h).
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_METHOD_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_METHOD_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/settings.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/unique_points.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/orientable_input.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/screened_laplacian_solver.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/contraction.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/scanner_votes.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/open_pieces.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/smoothing_per_scale.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/undecided_pieces.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/solved_subset.h>
+
+#include <CGAL/tags.h>
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// The viewpoints in the normalized frame and what they stand for.
+struct Visibility_setup
+{
+  std::vector<Point> viewpoints;
+  bool viewpoints_are_scanners = false; // given by the user: they also vote by facing (scanner_votes.h)
+  std::vector<Point> sensors;           // the sensor position of each solved point, or empty
+  std::vector<std::size_t> viewpoint_group; // for the check of undecided pieces (undecided_pieces.h)
+};
+
+/// The given viewpoints mapped to the normalized frame, or the viewcube of that size.
+inline Visibility_setup normalized_visibility(const Settings& settings, const Normalized_frame& frame)
+{
+  Visibility_setup visibility;
+  visibility.viewpoints_are_scanners = !settings.viewpoints.empty();
+  if (settings.viewpoints.empty())
+    visibility.viewpoints = viewcube_viewpoints(settings.number_of_viewcube_viewpoints);
+  for (const std::array<double, 3>& c : settings.viewpoints)
+  {
+    visibility.viewpoints.push_back(frame.to_normalized(c[0], c[1], c[2]));
+    if (!is_finite(coordinates(visibility.viewpoints.back())))
+      throw std::invalid_argument("orient_by_contraction_visibility: a viewpoint is too far from the points");
+  }
+  visibility.viewpoint_group = viewpoint_groups(visibility.viewpoints.size(), settings.viewpoints.empty());
+  return visibility;
+}
+
+/// Steps 2-7 on orientable, distinct points in the normalized frame: N_out, and the votes.
+template <typename ConcurrencyTag, typename SolverTraits>
+bool orient_normalized(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
+                       const Settings& settings, const Visibility_setup& visibility,
+                       const SolverTraits& solver_traits, const Progress& progress,
+                       std::vector<Vector>& oriented, std::vector<int>& votes)
+{
+  const auto report = [&](const char* stage, const std::vector<Point>& where, const std::vector<Vector>& normals) {
+    if (settings.observe)
+      settings.observe(stage, where, normals);
+  };
+  report("input", points, input_normals);
+  // Neighbourhoods with the tangential-favoured filter (eq. 3) and their Laplacian.
+  const Neighborhoods neighborhoods =
+    tangential_neighborhoods<ConcurrencyTag>(points, input_normals, settings.number_of_neighbors);
+  std::size_t number_of_components = 0;
+  const std::vector<std::size_t> component = label_components(
+    neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
+  auto solver = screened_laplacian_solver(combinatorial_laplacian(neighborhoods.graph), solver_traits,
+                                          mean_edge_slope(neighborhoods.graph, points, input_normals),
+                                          std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
+  if (!progress.report(neighborhoods_done))
+    return false;
+
+  // One contraction (eq. 1-2). Without any extent (all points coincide) nothing moves.
+  std::vector<Point> contracted(points);
+  const double w_l = settings.contraction_weight ? *settings.contraction_weight
+                                                 : Defaults::contraction_factor / neighborhoods.mean_extent;
+  if (neighborhoods.mean_extent > 0. && std::isfinite(w_l) && w_l > 0.)
+    if (!contract_points(solver, points, w_l, settings.attraction_weight, contracted))
+      contracted = points;
+  report("contracted", contracted, input_normals);
+  if (!progress.report(contraction_done))
+    return false;
+
+  // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
+  const std::vector<Point>& viewpoints = visibility.viewpoints;
+  const std::size_t views = viewpoints.size() * (visibility.viewpoints_are_scanners ? 2 : 1);
+  const auto views_done_after = [&](std::size_t before) {
+    return [&, before](std::size_t done) {
+      return progress.report(contraction_done +
+                             (voting_done - contraction_done) * double(before + done) / double(views));
+    };
+  };
+  // With a single viewpoint there is no second group to compare with.
+  const bool check_undecided = settings.viewpoint_agreement_threshold > 0. && viewpoints.size() >= 2;
+  std::vector<std::vector<int> > group_votes;
+  const double sample_share = view_share(points.size(), settings.view_sample_share);
+  // Without scanner positions, pieces that the viewcube sees from both sides are voted from one side.
+  const bool find_open_pieces = !visibility.viewpoints_are_scanners && visibility.sensors.empty();
+  std::optional<Sides_seen> sides_seen;
+  if (find_open_pieces)
+    sides_seen.emplace(points, input_normals, component, number_of_components, viewpoints);
+  if (!visibility_votes<ConcurrencyTag>(
+        points, contracted, viewpoints, settings.hpr_radius_exponent, sample_share, views_done_after(0), votes,
+        visibility.viewpoint_group, check_undecided ? &group_votes : nullptr,
+        [&](std::size_t view, const std::vector<char>& visible) {
+          if (sides_seen)
+            sides_seen->add_view(view, visible);
+        }))
+    return false;
+  std::vector<int> facing;
+  if (visibility.viewpoints_are_scanners &&
+      !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, settings.hpr_radius_exponent,
+                                    views_done_after(viewpoints.size()), facing))
+    return false;
+  // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
+  const double facing_weight = double(viewpoints.size()) * sample_share;
+  const std::vector<char> open = sides_seen ? sides_seen->open_pieces() : std::vector<char>();
+  const auto with_facing = [&](const std::vector<int>& contraction_votes) {
+    std::vector<double> side = side_votes(input_normals, points, contracted, contraction_votes);
+    add_facing_votes(input_normals, points, facing, visibility.sensors, facing_weight, side);
+    if (!open.empty())
+      sides_seen->vote_from_upper_side(open, facing_weight, side);
+    return side;
+  };
+  const std::vector<double> side = with_facing(votes);
+  if (settings.observe)
+    settings.observe("voted", points, orient_by_side_votes(input_normals, side));
+
+  // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
+  const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
+    reliable_edges(neighborhoods.graph, points, input_normals);
+  const Smoothing_domain domain{neighborhoods.graph, component, number_of_components, must_agree, input_normals};
+  const std::vector<double>& scales = settings.confidence_weight_scales;
+  // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
+  const std::size_t steps = scales.size() * (check_undecided ? 3 : 1) + (check_undecided ? 1 : 0);
+  std::size_t steps_done = 0;
+  const auto step_done = [&] {
+    return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
+  };
+  const auto scale_done = [&](std::size_t) { return step_done(); };
+  if (!smooth_votes(solver, domain, side, 1. / sample_share, scales, scale_done,
+                    [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
+    return false;
+  if (!open.empty())
+    turn_to_convex_side(points, contracted, component, open, oriented);
+
+  // Optional: pieces on which the two viewpoint groups disagree are propagated.
+  if (check_undecided && group_votes.size() == 2)
+  {
+    std::array<std::vector<Vector>, 2> group_oriented;
+    for (std::size_t g = 0; g < 2; ++g)
+      if (!smooth_votes(solver, domain, with_facing(group_votes[g]), 1. / sample_share, scales, scale_done, nullptr,
+                        group_oriented[g]))
+        return false;
+    const std::vector<double> agreement =
+      agreement_per_piece(group_oriented[0], group_oriented[1], component, number_of_components);
+    std::vector<std::vector<std::size_t> > undecided(number_of_components);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (agreement[component[i]] < settings.viewpoint_agreement_threshold)
+        undecided[component[i]].push_back(i);
+    for (const std::vector<std::size_t>& piece : undecided)
+      orient_piece_by_spanning_tree(points, input_normals, piece, oriented);
+    if (!step_done())
+      return false;
+  }
+  report("solved", points, oriented);
+  return true;
+}
+
+/// Steps 1-7 on the orientable points of `input`: `oriented` receives N_out
+/// and `votes` c_i per orientable point, in the order of `input`. Exact
+/// duplicates take the result of their first copy.
+template <typename ConcurrencyTag, typename SolverTraits>
+bool orient_orientable_points(const Orientable_input& input, const Settings& settings,
+                              const SolverTraits& solver_traits, std::vector<Vector>& oriented,
+                              std::vector<int>& votes)
+{
+  const std::size_t n = input.coordinates.size();
+  oriented.clear();
+  votes.clear();
+  if (n == 0)
+    return true;
+  // Exact duplicates are oriented once, by their first copy.
+  std::vector<std::size_t> representative;
+  const std::size_t locations = merge_duplicates(input.coordinates, representative);
+  std::vector<std::array<double, 3> > unique_coordinates(locations), unique_sensors(input.sensors.empty() ? 0 : locations);
+  std::vector<Vector> unique_normals(locations);
+  for (std::size_t i = n; i-- > 0;)
+  {
+    unique_coordinates[representative[i]] = input.coordinates[i];
+    unique_normals[representative[i]] = input.normals[i];
+    if (!input.sensors.empty())
+      unique_sensors[representative[i]] = input.sensors[i];
+  }
+  // Step 1: the normalized frame.
+  const Normalized_frame frame = normalized_frame(unique_coordinates);
+  std::vector<Point> normalized;
+  normalized.reserve(locations);
+  for (const std::array<double, 3>& c : unique_coordinates)
+    normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
+  Visibility_setup visibility = normalized_visibility(settings, frame);
+
+  // Steps 2-7, on a subset of a large set (solved_subset.h).
+  const std::vector<std::size_t> solved = solved_subset(unique_coordinates, settings.maximum_number_of_solved_points);
+  const bool all_solved = solved.size() == locations;
+  std::vector<Point> subset_points;
+  std::vector<Vector> subset_normals;
+  for (std::size_t i = 0; !all_solved && i < solved.size(); ++i)
+  {
+    subset_points.push_back(normalized[solved[i]]);
+    subset_normals.push_back(unique_normals[solved[i]]);
+  }
+  for (std::size_t i = 0; !unique_sensors.empty() && i < solved.size(); ++i)
+  {
+    const std::array<double, 3>& c = unique_sensors[solved[i]];
+    visibility.sensors.push_back(frame.to_normalized(c[0], c[1], c[2]));
+  }
+  // Progress: solving takes most of a large set's time, carrying the rest.
+  const double solving_share = all_solved ? 1. : 0.9;
+  const Progress solving_progress{[&](double done) { return settings.progress.report(solving_share * done); }};
+  std::vector<Vector> solved_oriented;
+  std::vector<int> solved_votes;
+  if (!orient_normalized<ConcurrencyTag>(all_solved ? normalized : subset_points,
+                                         all_solved ? unique_normals : subset_normals, settings, visibility,
+                                         solver_traits, solving_progress, solved_oriented, solved_votes))
+    return false;
+  std::vector<Vector> unique_oriented;
+  std::vector<int> unique_votes;
+  if (!carry_orientation<ConcurrencyTag>(
+        normalized, unique_normals, solved, solved_oriented, solved_votes, settings.number_of_neighbors,
+        [&](double done) { return settings.progress.report(solving_share + (1. - solving_share) * done); },
+        unique_oriented, unique_votes))
+    return false;
+  if (settings.observe)
+    settings.observe("output", normalized, unique_oriented);
+
+  std::vector<Vector> representative_oriented(n);
+  votes.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    representative_oriented[i] = unique_oriented[representative[i]];
+    votes[i] = unique_votes[representative[i]];
+  }
+  oriented = flip(input.normals, representative_oriented);
+  return true;
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif // CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_METHOD_H

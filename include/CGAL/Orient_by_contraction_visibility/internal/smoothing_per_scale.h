@@ -1,0 +1,103 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Steps 6-7 of the method for each scale of the confidence weights: the
+// visibility-confidence-weighted smoothing (eq. 4), the majority-determined
+// smoothing (eq. 5) and N_out = Flip(N_in, N_sm); each piece keeps its most
+// consistent result (consistency_selection.h).
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SMOOTHING_PER_SCALE_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SMOOTHING_PER_SCALE_H
+
+#include <CGAL/Orient_by_contraction_visibility/internal/confidence_smoothing.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/majority_regions.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
+
+#include <algorithm>
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// What every smoothing of a set of votes shares: the neighbour graph, its
+/// connected pieces, the edges whose normals must agree, the input normals.
+struct Smoothing_domain
+{
+  const Neighbor_graph& graph;
+  const std::vector<std::size_t>& component;
+  std::size_t number_of_components;
+  const std::vector<std::pair<std::size_t, std::size_t> >& must_agree;
+  const std::vector<Vector>& input_normals;
+};
+
+/// Steps 6-7 from the side votes (visibility_voting.h), each standing for
+/// `vote_scale` views (the inverse of the share of the points each view saw),
+/// for each scale of the confidence weights. Once every piece has a result
+/// without disagreement the later scales, which could not replace it, are not
+/// solved. `scale_done(s)` is called after scale s and stops the smoothing
+/// (returning false) when it returns false; `first_smoothing` (may be empty)
+/// sees the first scale's N_out before the majority step.
+template <typename Solver>
+bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vector<double>& votes,
+                  double vote_scale, const std::vector<double>& confidence_weight_scales,
+                  const std::function<bool(std::size_t)>& scale_done,
+                  const std::function<void(const std::vector<Vector>&)>& first_smoothing,
+                  std::vector<Vector>& oriented)
+{
+  const std::vector<Vector>& input_normals = domain.input_normals;
+  const std::vector<std::size_t>& component = domain.component;
+  const std::size_t number_of_components = domain.number_of_components;
+  const std::vector<Vector> voted = orient_by_side_votes(input_normals, votes);
+  const std::vector<double> visibility = visibility_weights(votes, component, number_of_components);
+  // W(c) = alpha c^2 of the vote c * vote_scale the views would have given all together.
+  const double vote_weight = vote_scale * vote_scale;
+  std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
+  std::vector<Vector> previous_smoothed;
+  oriented = input_normals;
+  for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
+  {
+    if (std::all_of(fewest_disagreements.begin(), fewest_disagreements.end(), [](std::size_t c) { return c == 0; }))
+    {
+      if (!scale_done(s))
+        return false;
+      continue;
+    }
+    std::vector<double> weights(visibility);
+    for (double& w : weights)
+      w *= confidence_weight_scales[s] * vote_weight;
+    // The previous scale's smoothing is closer to this one than the votes are.
+    std::vector<Vector> smoothed;
+    if (!smooth_normals(solver, voted, weights, smoothed, previous_smoothed.empty() ? nullptr : &previous_smoothed))
+      smoothed = voted;
+    previous_smoothed = smoothed;
+    const std::vector<Vector> consistent = flip(input_normals, smoothed);
+    if (s == 0 && first_smoothing)
+      first_smoothing(consistent);
+    std::vector<Vector> majority_smoothed;
+    if (!smooth_from_majority(solver, consistent,
+                              majority_points(domain.graph, consistent, component, number_of_components),
+                              majority_smoothed))
+      majority_smoothed = consistent;
+    const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
+    const std::vector<std::size_t> count = disagreements(domain.must_agree, candidate, component, number_of_components);
+    for (std::size_t i = 0; i < input_normals.size(); ++i)
+      if (count[component[i]] < fewest_disagreements[component[i]])
+        oriented[i] = candidate[i];
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
+    if (!scale_done(s))
+      return false;
+  }
+  return true;
+}
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif // CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SMOOTHING_PER_SCALE_H

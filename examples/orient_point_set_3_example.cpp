@@ -41,13 +41,11 @@ int main(int argc, char* argv[])
   bool created;
   std::tie(confidence, created) = point_set.add_property_map<int>("confidence", 0);
 
-  // This package's parameters (confidence_map) need a chain that starts with
-  // CGAL::parameters::orientation_parameters() or with one of them.
+  // This package's parameters (confidence_map) continue CGAL's chain once it
+  // goes through CGAL::parameters::orientation_parameters().
   Point_set::iterator unoriented_begin = CGAL::orient_by_contraction_visibility
     (point_set,
-     CGAL::parameters::orientation_parameters()
-       .point_map(point_set.point_map())
-       .normal_map(point_set.normal_map())
+     CGAL::parameters::orientation_parameters(point_set.parameters())
        .confidence_map(confidence));
   /// [Confidence]
 

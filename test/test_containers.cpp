@@ -192,6 +192,33 @@ Outcome point_set_parameters(const Data<K>& d)
   return point_set_outcome(ps, first_unoriented);
 }
 
+/// Point_set_3 with point_set.parameters() continued by this package's parameters.
+template <typename K>
+Outcome point_set_continued_parameters(const Data<K>& d)
+{
+  auto ps = point_set(d);
+  const auto first_unoriented = CGAL::orient_by_contraction_visibility(
+    ps, CGAL::parameters::orientation_parameters(ps.parameters()).number_of_neighbors(10));
+  return point_set_outcome(ps, first_unoriented);
+}
+
+/// A chain of CGAL's parameters continued by this package's.
+template <typename K>
+Outcome vector_of_pairs_continued_chain(const Data<K>& d)
+{
+  typedef std::pair<typename K::Point_3, typename K::Vector_3> Pwn;
+  std::vector<Pwn> c = pairs<std::vector<Pwn> >(d);
+  const auto maps = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>())
+                      .normal_map(CGAL::Second_of_pair_property_map<Pwn>());
+  const auto first_unoriented = CGAL::orient_by_contraction_visibility(
+    c, CGAL::parameters::orientation_parameters(maps).number_of_neighbors(10).attraction_weight(2.));
+  Outcome o;
+  o.unoriented = std::size_t(std::distance(first_unoriented, c.end()));
+  for (const Pwn& p : c)
+    o.entries.push_back(entry(p.first, p.second));
+  return o;
+}
+
 /// The overload with the maps as arguments, and this package's own parameters.
 template <typename K>
 Outcome vector_of_pairs_old_interface(const Data<K>& d)
@@ -276,6 +303,10 @@ TYPED_TEST(Containers, EveryContainerGivesTheSameResult)
   expect_same(reference, list_of_pairs(d), "std::list of std::pair");
   expect_same(reference, point_set_defaults(d), "CGAL::Point_set_3 without named parameters");
   expect_same(reference, point_set_parameters(d), "CGAL::Point_set_3 with point_set.parameters()");
+  expect_same(reference, point_set_continued_parameters(d),
+              "CGAL::Point_set_3 with orientation_parameters(point_set.parameters())");
+  expect_same(reference, vector_of_pairs_continued_chain(d),
+              "orientation_parameters(point_map(pm).normal_map(nm)) continued");
   expect_same(reference, vector_of_pairs_old_interface(d), "the overload with the maps as arguments");
 }
 

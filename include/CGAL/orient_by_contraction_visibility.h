@@ -69,7 +69,8 @@ namespace CGAL {
    \param points the input points, reordered as described above.
    \param np an optional sequence of named parameters among the ones listed below.
    A chain that uses this package's own parameters begins with one of them or
-   with `CGAL::parameters::orientation_parameters()`.
+   with `CGAL::parameters::orientation_parameters()`, which also continues a
+   chain of CGAL's: `orientation_parameters(point_set.parameters())`.
 
    \cgalNamedParamsBegin
      \cgalParamNBegin{point_map}

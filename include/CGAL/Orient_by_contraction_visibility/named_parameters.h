@@ -79,7 +79,11 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
 #define CGAL_add_named_parameter_with_compatibility_ref_only(X, Y, Z) CGAL_add_named_parameter(X, Y, Z)
 #define CGAL_add_named_parameter_with_compatibility_ref_only_undef
 #endif
-#include <CGAL/STL_Extension/internal/parameters_interface.h>
+// The list of CGAL's parameters; a test replaces it by one that uses every flavour.
+#ifndef CGAL_ORIENTATION_PARAMETERS_INTERFACE
+#define CGAL_ORIENTATION_PARAMETERS_INTERFACE <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
+#include CGAL_ORIENTATION_PARAMETERS_INTERFACE
 #ifdef CGAL_add_named_parameter_with_compatibility_undef
 #undef CGAL_add_named_parameter_with_compatibility
 #undef CGAL_add_named_parameter_with_compatibility_undef

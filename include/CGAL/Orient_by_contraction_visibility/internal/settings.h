@@ -124,11 +124,10 @@ struct is_range<T, std::void_t<decltype(std::begin(std::declval<const T&>())),
 {
 };
 
-/// A count parameter; a negative value is an error, not a huge count.
+/// A count parameter (its type checked by the caller); a negative value is an error, not a huge count.
 template <typename Count>
 std::size_t read_count(Count count, const char* name)
 {
-  static_assert(std::is_integral<Count>::value, "this parameter of orient_by_contraction_visibility is an integer");
   if (count < Count(1))
     throw std::invalid_argument(std::string("orient_by_contraction_visibility: ") + name + " must be at least 1");
   return std::size_t(count);
@@ -139,8 +138,9 @@ std::vector<std::array<double, 3> > read_viewpoints(const ViewpointRange& range)
 {
   static_assert(is_range<ViewpointRange>::value, "viewpoints is a range of points");
   std::vector<std::array<double, 3> > viewpoints;
-  for (const auto& v : range)
-    viewpoints.push_back(coordinates(v));
+  if constexpr (is_range<ViewpointRange>::value)
+    for (const auto& v : range)
+      viewpoints.push_back(coordinates(v));
   if (viewpoints.empty())
     throw std::invalid_argument("orient_by_contraction_visibility: the viewpoint range is empty");
   return viewpoints;
@@ -152,8 +152,9 @@ std::vector<double> read_scales(const ScaleRange& range)
 {
   static_assert(is_range<ScaleRange>::value, "confidence_weight_scales is a range of numbers");
   std::vector<double> scales;
-  for (const auto& s : range)
-    scales.push_back(double(s));
+  if constexpr (is_range<ScaleRange>::value)
+    for (const auto& s : range)
+      scales.push_back(double(s));
   return scales;
 }
 
@@ -166,9 +167,9 @@ Settings read_settings(const NamedParameters& np)
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   Settings s;
-  s.number_of_neighbors = read_count(
-    choose_parameter(get_parameter(np, internal_np::number_of_neighbors), Defaults::number_of_neighbors),
-    "number_of_neighbors");
+  const auto k = choose_parameter(get_parameter(np, internal_np::number_of_neighbors), Defaults::number_of_neighbors);
+  static_assert(std::is_integral<decltype(k)>::value, "number_of_neighbors is an integer");
+  s.number_of_neighbors = read_count(k, "number_of_neighbors");
   s.attraction_weight = choose_parameter(get_parameter(np, internal_np::attraction_weight), s.attraction_weight);
   if (!is_default_parameter<NamedParameters, internal_np::contraction_weight_t>::value)
     s.contraction_weight = choose_parameter(get_parameter(np, internal_np::contraction_weight), 1.);
@@ -183,10 +184,10 @@ Settings read_settings(const NamedParameters& np)
   s.view_sample_share = choose_parameter(get_parameter(np, internal_np::view_sample_share), s.view_sample_share);
   s.confidence_weight_scales = read_scales(
     choose_parameter(get_parameter(np, internal_np::confidence_weight_scales), Defaults::confidence_weight_scales()));
-  s.maximum_number_of_solved_points = read_count(
-    choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
-                     Defaults::maximum_number_of_solved_points),
-    "maximum_number_of_solved_points");
+  const auto solved = choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
+                                       Defaults::maximum_number_of_solved_points);
+  static_assert(std::is_integral<decltype(solved)>::value, "maximum_number_of_solved_points is an integer");
+  s.maximum_number_of_solved_points = read_count(solved, "maximum_number_of_solved_points");
   s.progress.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
   s.observe = choose_parameter(get_parameter(np, internal_np::stage_observer), Stage_observer());
   const std::string error = settings_error(s);

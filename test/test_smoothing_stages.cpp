@@ -5,6 +5,7 @@
 // solved subset of large sets with its signs carried to the rest
 // (test_visibility_stages.cpp has the stages up to the votes).
 
+#include "normalized_points.h"
 #include "shapes.h"
 
 #include <CGAL/orient_by_contraction_visibility.h>
@@ -20,28 +21,9 @@
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
 using internal::Point;
 using internal::Vector;
+using test_support::coordinates_of;
+using test_support::normalized;
 typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Solver_traits;
-
-namespace {
-
-std::vector<std::array<double, 3> > coordinates_of(const std::vector<Point>& points)
-{
-  std::vector<std::array<double, 3> > c;
-  for (const Point& p : points)
-    c.push_back({{p.x(), p.y(), p.z()}});
-  return c;
-}
-
-std::vector<Point> normalized(const std::vector<Point>& points)
-{
-  const internal::Normalized_frame frame = internal::normalized_frame(coordinates_of(points));
-  std::vector<Point> result;
-  for (const Point& p : points)
-    result.push_back(frame.to_normalized(p.x(), p.y(), p.z()));
-  return result;
-}
-
-} // namespace
 
 TEST(Smoothing, FlipKeepsTheSignOnAZeroDotProduct)
 {

@@ -65,7 +65,7 @@ inline std::vector<std::size_t> solved_subset(const std::vector<std::array<doubl
 /// which drops a nearby sheet as the method's neighbourhoods do), and takes
 /// the sign of the sum of its normal's dot products with theirs, each weighted
 /// by 1 - D; its vote is the one of the nearest of them by eq. 3. On a plate
-/// whose sheets are as far apart as the solved points (test_stages.cpp), k
+/// whose sheets are as far apart as the solved points (test_smoothing_stages.cpp), k
 /// candidates instead of 2k orient 96.9 % of the sheets' points right, and
 /// 99.2 % without the weights; 2k with the weights, 100 %. Points are
 /// processed in chunks, and `chunk_done(share done)` is called on the calling

@@ -195,7 +195,8 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().attraction_weight(0.)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().contraction_weight(-1.)), std::invalid_argument);
-  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(not_a_number)), std::invalid_argument);
+  for (double gamma : {not_a_number, 0., -1.})
+    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(gamma)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>())),
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>{Point_3(infinity, 0, 0)})),

@@ -135,7 +135,7 @@ namespace CGAL {
        \cgalParamDescription{gamma of the hidden point removal: the flipping sphere's radius is
                              the largest distance to the viewpoint times 10^gamma; larger values
                              see more points, including some that are hidden}
-       \cgalParamType{`double`, finite}
+       \cgalParamType{`double`, positive and finite (the sphere must enclose the points)}
        \cgalParamDefault{1}
      \cgalParamNEnd
      \cgalParamNBegin{view_sample_share}
@@ -247,7 +247,7 @@ namespace CGAL {
 
    \throws std::invalid_argument, before anything is read or written, when a
    parameter has an impossible value (k = 0, a non-positive or non-finite
-   weight, a non-finite gamma, an empty or non-finite viewpoint range, a
+   weight, a non-positive or non-finite gamma, an empty or non-finite viewpoint range, a
    viewpoint too far from the points to be mapped to the normalized frame
    (only then after reading the points, still before writing), a viewcube
    size other than 6, 14 or 26, no

@@ -92,8 +92,8 @@ inline std::string settings_error(const Settings& s)
     return "attraction_weight must be positive and finite";
   if (s.contraction_weight && !positive(*s.contraction_weight))
     return "contraction_weight must be positive and finite";
-  if (!std::isfinite(s.hpr_radius_exponent))
-    return "hpr_radius_exponent must be finite";
+  if (!positive(s.hpr_radius_exponent)) // R > max |q| (Katz et al.): else far points flip through the viewpoint
+    return "hpr_radius_exponent must be positive and finite";
   for (const std::array<double, 3>& v : s.viewpoints)
     if (!is_finite(v))
       return "a viewpoint has a non-finite coordinate";

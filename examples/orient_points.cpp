@@ -61,7 +61,6 @@ using op::Point_map;
 using op::Normal_map;
 using op::Concurrency;
 using op::usable_normal;
-using op::unit;
 
 namespace {
 
@@ -205,8 +204,7 @@ private:
     else
       log_.stage("normals", watch.seconds(), "the file's");
     for(Entry& e : work_)
-      if(usable_normal(std::get<1>(e)))
-        std::get<1>(e) = unit(std::get<1>(e));
+      op::make_unit(std::get<1>(e));
   }
 
   void orient()
@@ -221,7 +219,7 @@ private:
     for(std::size_t i = 0; i < work_.size(); ++i)
     {
       if(i < oriented_)
-        std::get<1>(work_[i]) = unit(std::get<1>(work_[i]));
+        op::make_unit(std::get<1>(work_[i]));
       else
       {
         std::get<1>(work_[i]) = CGAL::NULL_VECTOR;

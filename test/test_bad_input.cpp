@@ -68,10 +68,13 @@ TEST(BadInput, NonFiniteCoordinatesAndZeroNormalsArePackedAtTheEndUntouched)
 {
   shapes::Sample s = shapes::sphere(2000, Point_3(0, 0, 0), 1., 1);
   std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  const std::vector<std::size_t> bad = {3, 100, 101, 1500, 1999};
+  const std::vector<std::size_t> bad = {3, 100, 101, 500, 700, 1500, 1999};
   s.points[3] = Point_3(not_a_number, 0, 0);
   s.points[100] = Point_3(0, infinity, 0);
   normals[101] = Vector_3(0, 0, 0);
+  // A NaN after the first coordinate too (std::max passes over it).
+  normals[500] = Vector_3(1, not_a_number, 1);
+  normals[700] = Vector_3(0, 1, not_a_number);
   normals[1500] = Vector_3(not_a_number, 1, 0);
   normals[1999] = Vector_3(0, -infinity, 0);
   std::vector<Indexed_point> data = orienters::indexed(s.points, normals);

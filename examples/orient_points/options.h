@@ -155,7 +155,7 @@ Orientation:
   contraction-visibility:
   --neighbors K              nearest neighbours, of which the K/2 closest in
                              the tangent-favoured distance are kept
-                             (default @K@, at least 2)
+                             (default @K@, at least 1)
   --viewpoints N             6 (cube face centres), 14 (face centres and
                              corners: default) or 26 (and edge midpoints) on
                              a cube around the points' bounding box
@@ -265,6 +265,33 @@ inline std::array<double, 3> parse_direction(const std::string& option, const st
 
 } // namespace internal
 
+/// The orienter's options within the library's limits (its own check, so
+/// that the two never differ); the message names the option.
+inline void check_orienter_limits(const Options& o)
+{
+  namespace cv = CGAL::Orient_by_contraction_visibility::internal;
+  cv::Settings s;
+  s.number_of_neighbors = o.neighbors;
+  s.number_of_viewcube_viewpoints = o.viewpoint_count;
+  s.hpr_radius_exponent = o.hpr_exponent;
+  s.attraction_weight = o.attraction_weight;
+  s.contraction_weight = o.contraction_weight;
+  s.confidence_weight_scales = o.confidence_scales;
+  s.maximum_number_of_solved_points = o.solved_points;
+  const std::string error = cv::settings_error(s);
+  if(error.empty())
+    return;
+  const std::pair<const char*, const char*> option_of_parameter[] = {
+    {"number_of_neighbors", "--neighbors"},         {"number_of_viewcube_viewpoints", "--viewpoints"},
+    {"hpr_radius_exponent", "--hpr-exponent"},      {"attraction_weight", "--attraction-weight"},
+    {"contraction_weight", "--contraction-weight"}, {"confidence_weight_scales", "--confidence-scales"},
+    {"maximum_number_of_solved_points", "--solved-points"}};
+  for(const auto& [parameter, option] : option_of_parameter)
+    if(error.rfind(parameter, 0) == 0)
+      throw Error(std::string(option) + ": the orienter's " + error);
+  throw Error(error);
+}
+
 /// Parses argv; throws Error with a one-line message.
 inline Options parse_options(int argc, char** argv)
 {
@@ -349,33 +376,25 @@ inline Options parse_options(int argc, char** argv)
     }
     else if(name == "--neighbors")
     {
-      o.neighbors = parse_count(name, next(), 2);
+      o.neighbors = parse_count(name, next(), 0);
       given_neighbors = true;
     }
     else if(name == "--viewpoints")
     {
       const std::string v = next();
-      o.viewpoint_count = parse_count(name, v, 1);
-      if(o.viewpoint_count != 6 && o.viewpoint_count != 14 && o.viewpoint_count != 26)
-        throw Error("--viewpoints must be 6, 14 or 26, not " + v + " (or use --viewpoints-file)");
+      o.viewpoint_count = parse_count(name, v, 0);
       given_viewpoints = true;
     }
     else if(name == "--viewpoints-file")
       o.viewpoints_file = next();
     else if(name == "--hpr-exponent")
     {
-      const double g = parse_double(name, next());
-      if(!(g > 0.))
-        throw Error("--hpr-exponent must be positive (R = max|q| * 10^G must exceed max|q|)");
-      o.hpr_exponent = g;
+      o.hpr_exponent = parse_double(name, next());
       given_weights = true;
     }
     else if(name == "--attraction-weight")
     {
-      const double w = parse_double(name, next());
-      if(!(w > 0.))
-        throw Error("--attraction-weight must be positive");
-      o.attraction_weight = w;
+      o.attraction_weight = parse_double(name, next());
       given_weights = true;
     }
     else if(name == "--confidence-scales")
@@ -385,10 +404,8 @@ inline Options parse_options(int argc, char** argv)
       std::size_t start = 0;
       for(std::size_t comma = v.find(','); ; comma = v.find(',', start))
       {
-        const double a = parse_double(name, v.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if(!(a > 0.))
-          throw Error("--confidence-scales must list positive numbers, not '" + v + "'");
-        o.confidence_scales.push_back(a);
+        o.confidence_scales.push_back(
+          parse_double(name, v.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
         if(comma == std::string::npos)
           break;
         start = comma + 1;
@@ -399,15 +416,12 @@ inline Options parse_options(int argc, char** argv)
     {
       const std::string v = next();
       o.solved_points = v == "all" ? (std::numeric_limits<std::size_t>::max)()
-                                   : parse_count(name, v, 1, (std::numeric_limits<std::size_t>::max)());
+                                   : parse_count(name, v, 0, (std::numeric_limits<std::size_t>::max)());
       given_solved_points = true;
     }
     else if(name == "--contraction-weight")
     {
-      const double w = parse_double(name, next());
-      if(!(w > 0.))
-        throw Error("--contraction-weight must be positive");
-      o.contraction_weight = w;
+      o.contraction_weight = parse_double(name, next());
     }
     else if(name == "--mst-neighbors")
     {
@@ -509,6 +523,7 @@ inline Options parse_options(int argc, char** argv)
   }
   if(o.method != Method::mst && given_mst_neighbors)
     throw Error("--mst-neighbors applies to --method mst only");
+  check_orienter_limits(o);
   return o;
 }
 

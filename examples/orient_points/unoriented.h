@@ -8,21 +8,26 @@
 
 #include "read_input.h" // Vector
 
-#include <cmath>
+#include <CGAL/Orient_by_contraction_visibility/internal/orientable_input.h>
+
 #include <string>
 
 namespace orient_points {
 
-/// A finite, non-zero normal. Not the library's internal::orientable_normal(),
-/// which differs: it accepts a normal whose y or z is NaN (std::max passes
-/// over a NaN after the first coordinate) and one so small that its squared
-/// length is 0, both of which are refused here.
+/// A normal the orienter can orient: finite and non-zero (the library's own test).
 inline bool usable_normal(const Vector& n)
 {
-  return std::isfinite(n.x()) && std::isfinite(n.y()) && std::isfinite(n.z()) && n.squared_length() > 0.;
+  Vector unit;
+  return CGAL::Orient_by_contraction_visibility::internal::unit_vector(n.x(), n.y(), n.z(), unit);
 }
 
-inline Vector unit(const Vector& n) { return n / std::sqrt(n.squared_length()); }
+/// `n` at unit length when it is usable (scaled first: tiny and huge normals keep their direction).
+inline void make_unit(Vector& n)
+{
+  Vector unit;
+  if(CGAL::Orient_by_contraction_visibility::internal::unit_vector(n.x(), n.y(), n.z(), unit))
+    n = unit;
+}
 
 /// The note on `unoriented` points left unoriented, with each cause that
 /// applies and what OUTPUT does with them.

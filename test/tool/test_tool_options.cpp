@@ -71,23 +71,23 @@ const Error_row error_rows[] = {
 const Error_row option_error_rows[] = {
   {"unknown_option", "--frobnicate", "unknown option '--frobnicate'"},
   {"missing_value", "--neighbors", "--neighbors needs a value"},
-  {"neighbors_zero", "--neighbors 0", "--neighbors must be between 2"},
-  {"neighbors_one", "--neighbors=1", "--neighbors must be between 2"},
+  {"neighbors_zero", "--neighbors 0", "--neighbors: the orienter's number_of_neighbors must be at least 1"},
   {"neighbors_text", "--neighbors ten", "--neighbors expects a whole number"},
   {"neighbors_negative", "--neighbors -3", "--neighbors expects a whole number"},
   {"remove_outliers_zero", "--remove-outliers 0", "--remove-outliers must be positive"},
   {"simplify_text", "--simplify fine", "--simplify expects a number"},
   {"normal_neighbors_small", "--normal-neighbors 4", "at least 6 for jet"},
-  {"attraction_negative", "--attraction-weight -2", "--attraction-weight must be positive"},
-  {"attraction_zero", "--attraction-weight 0", "--attraction-weight must be positive"},
-  {"contraction_negative", "--contraction-weight -0.5", "--contraction-weight must be positive"},
+  {"attraction_negative", "--attraction-weight -2", "--attraction-weight: the orienter's attraction_weight must be positive"},
+  {"attraction_zero", "--attraction-weight 0", "--attraction-weight: the orienter's attraction_weight must be positive"},
+  {"contraction_negative", "--contraction-weight -0.5", "--contraction-weight: the orienter's contraction_weight must be positive"},
   {"contraction_text", "--contraction-weight 0.5x", "--contraction-weight expects a number"},
   {"hpr_nan", "--hpr-exponent nan", "--hpr-exponent expects a number"},
-  {"hpr_negative", "--hpr-exponent -1", "--hpr-exponent must be positive"},
-  {"confidence_scales_zero", "--confidence-scales 1,0", "--confidence-scales must list positive numbers"},
-  {"solved_points_zero", "--solved-points 0", "--solved-points must be between 1"},
+  {"hpr_negative", "--hpr-exponent -1", "--hpr-exponent: the orienter's hpr_radius_exponent must be positive"},
+  {"hpr_zero", "--hpr-exponent 0", "--hpr-exponent: the orienter's hpr_radius_exponent must be positive"},
+  {"confidence_scales_zero", "--confidence-scales 1,0", "--confidence-scales: the orienter's confidence_weight_scales must be positive"},
+  {"solved_points_zero", "--solved-points 0", "--solved-points: the orienter's maximum_number_of_solved_points must be at least 1"},
   {"solved_points_text", "--solved-points some", "--solved-points expects a whole number"},
-  {"viewpoints_7", "--viewpoints 7", "--viewpoints must be 6, 14 or 26"},
+  {"viewpoints_7", "--viewpoints 7", "--viewpoints: the orienter's number_of_viewcube_viewpoints must be 6, 14 or 26"},
   {"viewpoints_both", "--viewpoints 6 --viewpoints-file views.xyz", "not both"},
   {"normals_unknown", "--normals magic", "--normals must be jet, pca or input"},
   {"method_unknown", "--method magic", "--method must be"},
@@ -205,10 +205,10 @@ const Parsed_row parsed_rows[] = {
    }},
   {"normals_input", "in.xyz -o out.ply --normals input", [](op::Options& o) { o.normals = op::Normals::input; }},
   {"orienter_parameters",
-   "in.xyz -o out.ply --neighbors 2 --viewpoints 26 --hpr-exponent 2 --attraction-weight 3 --contraction-weight 0.5 "
+   "in.xyz -o out.ply --neighbors 1 --viewpoints 26 --hpr-exponent 2 --attraction-weight 3 --contraction-weight 0.5 "
    "--confidence-scales 0.5,2 --solved-points 800",
    [](op::Options& o) {
-     o.neighbors = 2;
+     o.neighbors = 1; // the library's lower limit, the tool's too
      o.viewpoint_count = 26;
      o.hpr_exponent = 2.;
      o.attraction_weight = 3.;

@@ -27,8 +27,11 @@ namespace internal {
 /// Scaled by the largest coordinate first so that tiny vectors do not vanish.
 inline bool unit_vector(double x, double y, double z, Vector& unit)
 {
+  // Each coordinate on its own: std::max passes over a NaN that is not first.
+  if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z)))
+    return false;
   const double largest = (std::max)({std::abs(x), std::abs(y), std::abs(z)});
-  if (!(largest > 0.) || !std::isfinite(largest))
+  if (!(largest > 0.))
     return false;
   const Vector scaled(x / largest, y / largest, z / largest);
   unit = scaled / std::sqrt(scaled.squared_length());

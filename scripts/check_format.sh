@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 clang_format=${CLANG_FORMAT:-clang-format}
 if ! command -v "$clang_format" >/dev/null; then
-  echo "check_format.sh: $clang_format not found (Debian: apt-get install clang-format-14)" >&2
+  echo "check_format.sh: $clang_format not found (Debian: apt-get install clang-format)" >&2
   exit 2
 fi
 version=$("$clang_format" --version)

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
           libtbb-dev libcgal-demo libpng-dev libgtest-dev gnuplot-nox
-          clang libclang-rt-14-dev "$@")
+          clang libclang-rt-14-dev clang-format "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Sets up a fresh machine and runs the whole test suite:
+#   0. every C++ file laid out as .clang-format says (scripts/check_format.sh);
 #   1. everything built in Release, every ctest case;
 #   2. the orienter's tests (stages, solvers, bad and hostile input, properties, the
 #      small end-to-end cases, the fuzz corpus) built with AddressSanitizer and
@@ -14,6 +15,9 @@ cd "$(dirname "$0")/.."
 build=${1:-build}
 jobs=$(nproc)
 bash scripts/install_dependencies.sh
+
+echo "== 0/3: layout of the C++ files"
+bash scripts/check_format.sh
 
 echo "== 1/3: Release build, all tests"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON

@@ -75,7 +75,8 @@ namespace {
 
 using namespace benchmark;
 
-struct Options {
+struct Options
+{
   bool quick = false, large = false, output_given = false;
   std::string data = CGAL_DATA_DIR, output = BENCHMARK_OUTPUT_DIR;
 };
@@ -105,8 +106,10 @@ std::string today()
 std::map<std::string, Model> load_models(const std::string& data, const std::vector<std::string>& names)
 {
   std::map<std::string, Model> models;
-  for (const std::string& name : names) {
-    if (!load_model(data, name, models[name])) fail("cannot read mesh '" + data + "/meshes/" + name + ".off'");
+  for (const std::string& name : names)
+  {
+    if (!load_model(data, name, models[name]))
+      fail("cannot read mesh '" + data + "/meshes/" + name + ".off'");
     const Model& m = models[name];
     std::cerr << "model " << name << ": " << num_faces(m.mesh) << " triangles, " << (m.closed ? "closed" : "open")
               << ", " << m.components << " component(s)" << std::endl;
@@ -118,18 +121,27 @@ Options parse_options(int argc, char** argv)
 {
   const std::string usage = "usage: orientation_benchmark [--quick] [--large] [--data DIR] [--output DIR]";
   Options opt;
-  for (int i = 1; i < argc; ++i) {
+  for (int i = 1; i < argc; ++i)
+  {
     const std::string a = argv[i];
-    if (a == "--quick") opt.quick = true;
-    else if (a == "--large") opt.large = true;
-    else if (a == "--data" && i + 1 < argc) opt.data = argv[++i];
-    else if (a == "--output" && i + 1 < argc) {
+    if (a == "--quick")
+      opt.quick = true;
+    else if (a == "--large")
+      opt.large = true;
+    else if (a == "--data" && i + 1 < argc)
+      opt.data = argv[++i];
+    else if (a == "--output" && i + 1 < argc)
+    {
       opt.output = argv[++i];
       opt.output_given = true;
-    } else if (a == "--help" || a == "-h") {
+    }
+    else if (a == "--help" || a == "-h")
+    {
       std::cout << usage << "\n";
       std::exit(0);
-    } else fail("bad option '" + a + "' (" + usage + ")");
+    }
+    else
+      fail("bad option '" + a + "' (" + usage + ")");
   }
   return opt;
 }
@@ -138,29 +150,38 @@ Options parse_options(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-  if (argc == 5 && std::string(argv[1]) == "--child") return child_main(argv[2], argv[3], argv[4]);
+  if (argc == 5 && std::string(argv[1]) == "--child")
+    return child_main(argv[2], argv[3], argv[4]);
 
   const Options opt = parse_options(argc, argv);
-  if (opt.data.empty()) fail("no data folder: pass --data DIR (CGAL's data, holding meshes/)");
-  if (!is_directory(opt.data + "/meshes")) fail("no meshes/ folder in data folder '" + opt.data + "'");
-  const bool pictures = !opt.quick || opt.output_given;  // --quick writes files only when asked to
-  if (pictures) {
-    if (!is_directory(opt.output)) fail("output folder '" + opt.output + "' does not exist");
+  if (opt.data.empty())
+    fail("no data folder: pass --data DIR (CGAL's data, holding meshes/)");
+  if (!is_directory(opt.data + "/meshes"))
+    fail("no meshes/ folder in data folder '" + opt.data + "'");
+  const bool pictures = !opt.quick || opt.output_given; // --quick writes files only when asked to
+  if (pictures)
+  {
+    if (!is_directory(opt.output))
+      fail("output folder '" + opt.output + "' does not exist");
     for (const std::string& dir : {opt.output + "/images", std::string(BENCHMARK_CASES_DIR)})
-      if (!is_directory(dir) && mkdir(dir.c_str(), 0777) != 0) fail("cannot create folder '" + dir + "'");
+      if (!is_directory(dir) && mkdir(dir.c_str(), 0777) != 0)
+        fail("cannot create folder '" + dir + "'");
   }
 
   Templates templates;
   std::string error;
-  if (!read_templates(opt.quick, templates, error)) fail(error);
+  if (!read_templates(opt.quick, templates, error))
+    fail(error);
 
   Context context;
   char temp[] = "/tmp/orientation_benchmark.XXXXXX";
-  if (!mkdtemp(temp)) fail("cannot create a temporary folder in /tmp");
+  if (!mkdtemp(temp))
+    fail("cannot create a temporary folder in /tmp");
   context.exchange.folder = temp;
 
   const std::string open3d = open3d_version(), note = open3d_note(open3d);
-  if (!open3d.empty()) context.methods.push_back(open3d_method());
+  if (!open3d.empty())
+    context.methods.push_back(open3d_method());
   std::cerr << note;
 
   const Case_lists lists = case_lists(opt.quick, opt.large);
@@ -172,33 +193,48 @@ int main(int argc, char** argv)
   const Accuracy_results accuracy = run_accuracy(context, cases, lists, pictures ? opt.output : std::string());
   int status = accuracy.pictures_ok ? 0 : 1;
   Model scale_source;
-  if (!load_model(opt.data, lists.scale_model, scale_source)) fail("cannot read mesh '" + lists.scale_model + "'");
+  if (!load_model(opt.data, lists.scale_model, scale_source))
+    fail("cannot read mesh '" + lists.scale_model + "'");
   const std::vector<Scale_row> scale = run_scale(context, scale_source, lists.sizes);
   total.stop();
 
-  std::cerr << "cases where ours is more than 0.5 points below MST:\n" << below_mst(accuracy.rows)
-            << "cases of at least 10000 points where ours took longer than MST: "
+  std::cerr << "cases where ours is more than 0.5 points below MST:\n"
+            << below_mst(accuracy.rows) << "cases of at least 10000 points where ours took longer than MST: "
             << slower_than_mst(accuracy.rows, 10000);
   const Results results = {context, lists, accuracy, scale, note};
   std::string text;
-  if (opt.quick) {
-    if (!quick_results(templates, results, pictures ? opt.output : std::string(), text, error)) fail(error);
+  if (opt.quick)
+  {
+    if (!quick_results(templates, results, pictures ? opt.output : std::string(), text, error))
+      fail(error);
     std::cout << text;
-  } else {
-    const Run_facts facts = {!open3d.empty(), opt.large, today(), std::thread::hardware_concurrency(),
-                             total.time() / 60., models_table(lists.models, models)};
-    if (!results_page(templates, results, facts, text, error)) fail(error);
+  }
+  else
+  {
+    const Run_facts facts = {!open3d.empty(),
+                             opt.large,
+                             today(),
+                             std::thread::hardware_concurrency(),
+                             total.time() / 60.,
+                             models_table(lists.models, models)};
+    if (!results_page(templates, results, facts, text, error))
+      fail(error);
     const std::string md_path = opt.output + "/benchmark_results.md";
     std::ofstream md(md_path);
     md << text;
-    if (!md) fail("cannot write " + md_path);
+    if (!md)
+      fail("cannot write " + md_path);
     std::cerr << "wrote " << md_path << std::endl;
-    if (!plot(context, opt.output, accuracy.rows, lists.models, scale, lists.scale_model)) {
-      std::cerr << "orientation_benchmark: error: gnuplot failed or is missing (apt-get install gnuplot-nox)" << std::endl;
-      status = 1;
-    } else {
-      std::cerr << "wrote " << opt.output << "/benchmark_accuracy_noise.png, benchmark_time_noise.png and benchmark_scale.png"
+    if (!plot(context, opt.output, accuracy.rows, lists.models, scale, lists.scale_model))
+    {
+      std::cerr << "orientation_benchmark: error: gnuplot failed or is missing (apt-get install gnuplot-nox)"
                 << std::endl;
+      status = 1;
+    }
+    else
+    {
+      std::cerr << "wrote " << opt.output
+                << "/benchmark_accuracy_noise.png, benchmark_time_noise.png and benchmark_scale.png" << std::endl;
     }
   }
   rmdir(context.exchange.folder.c_str());

@@ -47,7 +47,8 @@ int main(int argc, char** argv)
   }
   const double noise = std::atof(argv[2]);
   const std::size_t n = std::size_t(std::atol(argv[3]));
-  const double gamma = argc > 4 ? std::atof(argv[4]) : CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
+  const double gamma =
+    argc > 4 ? std::atof(argv[4]) : CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
   std::vector<double> scales = CGAL::Orient_by_contraction_visibility::Defaults::confidence_weight_scales();
   if (argc > 5)
   {
@@ -77,9 +78,9 @@ int main(int argc, char** argv)
     ours_timer.start();
     const auto np = CGAL::parameters::hpr_radius_exponent(gamma).confidence_weight_scales(scales);
     const CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > direct;
-    const auto ours = solver == "direct"
-                        ? orienters::contraction_visibility(s.points, unoriented, nullptr, np.sparse_linear_solver(direct))
-                        : orienters::contraction_visibility(s.points, unoriented, nullptr, np);
+    const auto ours = solver == "direct" ? orienters::contraction_visibility(s.points, unoriented, nullptr,
+                                                                             np.sparse_linear_solver(direct))
+                                         : orienters::contraction_visibility(s.points, unoriented, nullptr, np);
     ours_timer.stop();
     mst_timer.start();
     const auto mst = orienters::mst(s.points, unoriented, 18);

@@ -30,8 +30,7 @@ int main(int argc, char* argv[])
   const std::string fname = (argc > 1) ? argv[1] : CGAL::data_file_path("points_3/kitten.xyz");
 
   std::vector<Point_with_two_normals> points;
-  if(!CGAL::IO::read_points(fname, std::back_inserter(points),
-                            CGAL::parameters::point_map(Point_map())))
+  if (!CGAL::IO::read_points(fname, std::back_inserter(points), CGAL::parameters::point_map(Point_map())))
   {
     std::cerr << "Error: cannot read file " << fname << std::endl;
     return EXIT_FAILURE;
@@ -40,16 +39,16 @@ int main(int argc, char* argv[])
 
   // The same unoriented normals for both.
   const int nb_neighbors = 18;
-  CGAL::jet_estimate_normals<Concurrency_tag>
-    (points, nb_neighbors, CGAL::parameters::point_map(Point_map()).normal_map(Mst_normal_map()));
-  for(Point_with_two_normals& p : points)
+  CGAL::jet_estimate_normals<Concurrency_tag>(points, nb_neighbors,
+                                              CGAL::parameters::point_map(Point_map()).normal_map(Mst_normal_map()));
+  for (Point_with_two_normals& p : points)
     std::get<2>(p) = std::get<1>(p);
 
   // Each orienter writes its own normal map only.
   CGAL::Real_timer timer;
   timer.start();
-  const auto cv_unoriented = CGAL::orient_by_contraction_visibility<Concurrency_tag>
-    (points, CGAL::parameters::point_map(Point_map()).normal_map(Cv_normal_map()));
+  const auto cv_unoriented = CGAL::orient_by_contraction_visibility<Concurrency_tag>(
+    points, CGAL::parameters::point_map(Point_map()).normal_map(Cv_normal_map()));
   timer.stop();
   const double cv_time = timer.time();
   const std::size_t cv_count = std::distance(points.begin(), cv_unoriented);
@@ -58,8 +57,8 @@ int main(int argc, char* argv[])
   // first mst_count points are oriented by both.
   timer.reset();
   timer.start();
-  const auto mst_unoriented = CGAL::mst_orient_normals
-    (points, nb_neighbors, CGAL::parameters::point_map(Point_map()).normal_map(Mst_normal_map()));
+  const auto mst_unoriented = CGAL::mst_orient_normals(
+    points, nb_neighbors, CGAL::parameters::point_map(Point_map()).normal_map(Mst_normal_map()));
   timer.stop();
   const double mst_time = timer.time();
   const std::size_t mst_count = std::distance(points.begin(), mst_unoriented);
@@ -69,8 +68,8 @@ int main(int argc, char* argv[])
 
   // Only the signs differ: count the points on which the orienters disagree.
   std::size_t disagree = 0;
-  for(auto it = points.begin(); it != mst_unoriented; ++it)
-    if(std::get<1>(*it) * std::get<2>(*it) < 0)
+  for (auto it = points.begin(); it != mst_unoriented; ++it)
+    if (std::get<1>(*it) * std::get<2>(*it) < 0)
       ++disagree;
   std::cout << "The orienters disagree on " << disagree << " of " << mst_count << " points" << std::endl;
 

@@ -39,7 +39,9 @@ struct Scan_normal_map
   }
   friend void put(const Scan_normal_map&, Scan_sample& s, const Vector& n)
   {
-    s.normal[0] = float(n.x()); s.normal[1] = float(n.y()); s.normal[2] = float(n.z());
+    s.normal[0] = float(n.x());
+    s.normal[1] = float(n.y());
+    s.normal[2] = float(n.z());
   }
 };
 
@@ -52,7 +54,7 @@ int main()
   std::vector<Scan_sample> samples;
   CGAL::Random random(7);
   CGAL::Random_points_on_sphere_3<Point> generator(2., random);
-  for(int i = 0; i < 2000; ++i, ++generator)
+  for (int i = 0; i < 2000; ++i, ++generator)
   {
     const Point p = centre + (*generator - CGAL::ORIGIN);
     samples.push_back({{float(p.x()), float(p.y()), float(p.z())}, {0, 0, 0}, i % 4});
@@ -65,22 +67,22 @@ int main()
   Scan_normal_map normal_map;
 
   // CGAL's functions take the same maps: unoriented normals by jet fitting.
-  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>
-    (samples, 18, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(
+    samples, 18, CGAL::parameters::point_map(point_map).normal_map(normal_map));
   /// [Property maps]
 
   /// [Viewpoints]
   // The scanner stations, in the points' own coordinates, as viewpoints
   // instead of the 14 default ones: what a station sees faces it.
-  auto unoriented = CGAL::orient_by_contraction_visibility
-    (samples, CGAL::parameters::viewpoints(stations).point_map(point_map).normal_map(normal_map));
+  auto unoriented = CGAL::orient_by_contraction_visibility(
+    samples, CGAL::parameters::viewpoints(stations).point_map(point_map).normal_map(normal_map));
   /// [Viewpoints]
   std::cout << std::distance(unoriented, samples.end()) << " samples could not be oriented" << std::endl;
 
   // The truth is known here: the normals of a ball point away from its centre.
   std::size_t outward = 0;
-  for(const Scan_sample& s : samples)
-    if(get(normal_map, s) * (get(point_map, s) - centre) > 0)
+  for (const Scan_sample& s : samples)
+    if (get(normal_map, s) * (get(point_map, s) - centre) > 0)
       ++outward;
   std::cout << outward << " of " << samples.size() << " normals point outwards" << std::endl;
 

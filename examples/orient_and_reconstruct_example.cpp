@@ -32,8 +32,7 @@ int main(int argc, char* argv[])
 
   // Reads the points only: a raw scan, without normals.
   std::vector<Point_with_normal> points;
-  if(!CGAL::IO::read_points(fname, std::back_inserter(points),
-                            CGAL::parameters::point_map(Point_map())))
+  if (!CGAL::IO::read_points(fname, std::back_inserter(points), CGAL::parameters::point_map(Point_map())))
   {
     std::cerr << "Error: cannot read file " << fname << std::endl;
     return EXIT_FAILURE;
@@ -41,31 +40,31 @@ int main(int argc, char* argv[])
   std::cout << "Read " << points.size() << " points" << std::endl;
 
   // Unoriented normals, then their orientation: what Poisson needs.
-  CGAL::jet_estimate_normals<Concurrency_tag>
-    (points, 18, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
+  CGAL::jet_estimate_normals<Concurrency_tag>(points, 18,
+                                              CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
 
   /// [Orient then reconstruct]
-  points.erase(CGAL::orient_by_contraction_visibility<Concurrency_tag>
-                 (points, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map())),
+  points.erase(CGAL::orient_by_contraction_visibility<Concurrency_tag>(
+                 points, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map())),
                points.end());
   std::cout << points.size() << " points oriented" << std::endl;
 
   // Poisson with CGAL's default criteria; spacing over 6 neighbours (1 ring).
-  const double spacing = CGAL::compute_average_spacing<Concurrency_tag>
-    (points, 6, CGAL::parameters::point_map(Point_map()));
+  const double spacing =
+    CGAL::compute_average_spacing<Concurrency_tag>(points, 6, CGAL::parameters::point_map(Point_map()));
 
   Mesh mesh;
-  if(!CGAL::poisson_surface_reconstruction_delaunay
-       (points.begin(), points.end(), Point_map(), Normal_map(), mesh, spacing))
+  if (!CGAL::poisson_surface_reconstruction_delaunay(points.begin(), points.end(), Point_map(), Normal_map(), mesh,
+                                                     spacing))
   {
     std::cerr << "Error: the reconstruction failed" << std::endl;
     return EXIT_FAILURE;
   }
   /// [Orient then reconstruct]
-  std::cout << "Reconstructed a mesh of " << mesh.number_of_vertices() << " vertices and "
-            << mesh.number_of_faces() << " faces" << std::endl;
+  std::cout << "Reconstructed a mesh of " << mesh.number_of_vertices() << " vertices and " << mesh.number_of_faces()
+            << " faces" << std::endl;
 
-  if(!CGAL::IO::write_polygon_mesh(output_fname, mesh, CGAL::parameters::stream_precision(17)))
+  if (!CGAL::IO::write_polygon_mesh(output_fname, mesh, CGAL::parameters::stream_precision(17)))
   {
     std::cerr << "Error: cannot write file " << output_fname << std::endl;
     return EXIT_FAILURE;

@@ -21,7 +21,7 @@ int main(int argc, char* argv[])
   const std::string output_fname = (argc > 2) ? argv[2] : "oriented_point_set.ply";
 
   Point_set point_set;
-  if(!CGAL::IO::read_point_set(fname, point_set))
+  if (!CGAL::IO::read_point_set(fname, point_set))
   {
     std::cerr << "Error: cannot read file " << fname << std::endl;
     return EXIT_FAILURE;
@@ -30,10 +30,9 @@ int main(int argc, char* argv[])
 
   // Add normal property and estimate unoriented normals
   point_set.add_normal_map();
-  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>
-    (point_set,
-     18, // Number of neighbors
-     point_set.parameters());
+  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(point_set,
+                                                              18, // Number of neighbors
+                                                              point_set.parameters());
 
   // Add a property that receives each point's visibility vote
   /// [Confidence]
@@ -43,10 +42,8 @@ int main(int argc, char* argv[])
 
   // This package's parameters (confidence_map) continue CGAL's chain once it
   // goes through CGAL::parameters::orientation_parameters().
-  Point_set::iterator unoriented_begin = CGAL::orient_by_contraction_visibility
-    (point_set,
-     CGAL::parameters::orientation_parameters(point_set.parameters())
-       .confidence_map(confidence));
+  Point_set::iterator unoriented_begin = CGAL::orient_by_contraction_visibility(
+    point_set, CGAL::parameters::orientation_parameters(point_set.parameters()).confidence_map(confidence));
   /// [Confidence]
 
   // Point_set_3 keeps removed points in its garbage until collect_garbage()
@@ -56,13 +53,13 @@ int main(int argc, char* argv[])
 
   // The votes: positive or negative when a point was seen, 0 when never seen
   std::size_t voted = 0;
-  for(Point_set::Index idx : point_set)
-    if(confidence[idx] != 0)
+  for (Point_set::Index idx : point_set)
+    if (confidence[idx] != 0)
       ++voted;
   std::cout << point_set.size() << " points oriented, " << voted << " with a non-zero vote" << std::endl;
 
   // The PLY file keeps every property: x y z nx ny nz confidence
-  if(!CGAL::IO::write_point_set(output_fname, point_set, CGAL::parameters::stream_precision(17)))
+  if (!CGAL::IO::write_point_set(output_fname, point_set, CGAL::parameters::stream_precision(17)))
   {
     std::cerr << "Error: cannot write file " << output_fname << std::endl;
     return EXIT_FAILURE;

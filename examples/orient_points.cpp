@@ -100,15 +100,15 @@ private:
   void check_before_work()
   {
     op::check_not_input(o_.output, "OUTPUT", o_.input);
-    if(!o_.reconstruct.empty())
+    if (!o_.reconstruct.empty())
       op::check_not_input(o_.reconstruct, "MESH", o_.input);
-    if(!o_.render.empty())
+    if (!o_.render.empty())
       op::check_not_input(o_.render, "PICTURE", o_.input);
     output_temp_ = staged_.add(o_.output, "OUTPUT");
     mesh_temp_ = o_.reconstruct.empty() ? std::string() : staged_.add(o_.reconstruct, "MESH");
     picture_temp_ = o_.render.empty() ? std::string() : staged_.add(o_.render, "PICTURE");
     check_input_file(o_.input);
-    if(o_.method == op::Method::contraction_visibility && !o_.viewpoints_file.empty())
+    if (o_.method == op::Method::contraction_visibility && !o_.viewpoints_file.empty())
       scanners_ = op::read_viewpoints(o_.viewpoints_file);
   }
 
@@ -119,34 +119,35 @@ private:
     bar_.start_untold("read");
     op::Input_points input = op::read_input(o_.input, chatter_);
     bar_.finish();
-    if(o_.normals == op::Normals::input && !input.has_normals)
+    if (o_.normals == op::Normals::input && !input.has_normals)
       throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)" +
                       (input.columns_note.empty() ? std::string() : ": its " + input.columns_note));
     file_points_ = std::move(input.file_points);
     const std::vector<std::string> properties = file_points_.base().properties();
-    if(o_.confidence && std::count(properties.begin(), properties.end(), "confidence") > 0 &&
-       !file_points_.property_map<int>("confidence").second)
-      throw op::Error("INPUT '" + o_.input + "' has a property \"confidence\" that is not an int: --confidence "
+    if (o_.confidence && std::count(properties.begin(), properties.end(), "confidence") > 0 &&
+        !file_points_.property_map<int>("confidence").second)
+      throw op::Error("INPUT '" + o_.input +
+                      "' has a property \"confidence\" that is not an int: --confidence "
                       "would write a second one");
     size_ = input.size;
     // Points with finite coordinates are the work; the others are kept aside.
     work_ = std::move(input.finite);
     non_finite_ = std::move(input.non_finite);
-    if(!o_.reconstruct.empty())
+    if (!o_.reconstruct.empty())
       op::check_reconstructible(op::positions(work_), "INPUT");
     log_.stage("read", watch.seconds(),
                std::to_string(size_) + " points " + (input.has_normals ? "with" : "without") + " normals from " +
                  o_.input +
                  (non_finite_.empty() ? std::string()
                                       : ", " + std::to_string(non_finite_.size()) + " with non-finite coordinates"));
-    if(!input.columns_note.empty())
+    if (!input.columns_note.empty())
       log_.note("INPUT's " + input.columns_note);
   }
 
   /// --remove-outliers and --simplify, on the points with finite coordinates.
   void thin()
   {
-    if(!o_.outlier_factor && !o_.simplify_factor)
+    if (!o_.outlier_factor && !o_.simplify_factor)
       return;
     stage_ = "thinning";
     const Stopwatch watch;
@@ -154,27 +155,27 @@ private:
       (o_.outlier_factor ? "--remove-outliers " + format_number(*o_.outlier_factor) : std::string()) +
       (o_.outlier_factor && o_.simplify_factor ? " and " : "") +
       (o_.simplify_factor ? "--simplify " + format_number(*o_.simplify_factor) : std::string());
-    if(work_.size() < 25)
+    if (work_.size() < 25)
       throw op::Error(options + ": thinning needs at least 25 points with finite coordinates, INPUT has " +
                       std::to_string(work_.size()));
     bar_.start_untold("thin");
     const std::size_t finite_before = work_.size();
     std::string text;
-    if(o_.outlier_factor)
+    if (o_.outlier_factor)
       text = op::remove_outliers_beyond(work_, *o_.outlier_factor);
-    if(o_.simplify_factor && work_.size() > 6)
+    if (o_.simplify_factor && work_.size() > 6)
       text += (text.empty() ? "" : "; ") + op::simplify_by_grid(work_, *o_.simplify_factor);
     bar_.finish();
     // What is left must still be a surface for the normals, as read_input() asks of INPUT.
     const std::size_t needed = o_.normals == op::Normals::jet ? 6 : 3;
     const std::vector<Point> left = op::positions(work_);
-    if(left.size() < needed || op::internal::affine_dimension(left) < 2)
+    if (left.size() < needed || op::internal::affine_dimension(left) < 2)
       throw op::Error(options + " left " + std::to_string(left.size()) + " of the " + std::to_string(finite_before) +
                       " points with finite coordinates, too few to span a surface (at least " +
                       std::to_string(needed) + " not on a line): use a larger factor");
     size_ = op::keep_only(size_, work_, non_finite_, file_points_);
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
-    if(!o_.reconstruct.empty())
+    if (!o_.reconstruct.empty())
       op::check_reconstructible(left, "the set of points left by thinning");
   }
 
@@ -182,17 +183,16 @@ private:
   {
     stage_ = "estimating normals";
     const Stopwatch watch;
-    if(o_.normals != op::Normals::input)
+    if (o_.normals != op::Normals::input)
     {
       const std::size_t minimum = o_.normals == op::Normals::jet ? 6 : 3;
-      if(work_.size() < minimum)
-        throw op::Error("INPUT '" + o_.input + "' has " + std::to_string(work_.size()) +
-                        " points with finite coordinates; " +
-                        (o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + " needs " +
-                        std::to_string(minimum));
+      if (work_.size() < minimum)
+        throw op::Error(
+          "INPUT '" + o_.input + "' has " + std::to_string(work_.size()) + " points with finite coordinates; " +
+          (o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + " needs " + std::to_string(minimum));
       bar_.start("normals");
       const auto np = CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()).callback(progress());
-      if(o_.normals == op::Normals::jet)
+      if (o_.normals == op::Normals::jet)
         CGAL::jet_estimate_normals<Concurrency>(work_, (unsigned int)o_.normal_neighbors, np);
       else
         CGAL::pca_estimate_normals<Concurrency>(work_, (unsigned int)o_.normal_neighbors, np);
@@ -203,7 +203,7 @@ private:
     }
     else
       log_.stage("normals", watch.seconds(), "the file's");
-    for(Entry& e : work_)
+    for (Entry& e : work_)
       op::make_unit(std::get<1>(e));
   }
 
@@ -211,14 +211,14 @@ private:
   {
     stage_ = "orienting normals";
     const Stopwatch watch;
-    const std::size_t without_normal = std::size_t(std::count_if(
-      work_.begin(), work_.end(), [](const Entry& e) { return !usable_normal(std::get<1>(e)); }));
+    const std::size_t without_normal = std::size_t(
+      std::count_if(work_.begin(), work_.end(), [](const Entry& e) { return !usable_normal(std::get<1>(e)); }));
     const std::size_t non_finite = non_finite_.size();
-    const std::string text = o_.method == op::Method::contraction_visibility ? orient_by_contraction_visibility()
-                                                                              : orient_otherwise();
-    for(std::size_t i = 0; i < work_.size(); ++i)
+    const std::string text =
+      o_.method == op::Method::contraction_visibility ? orient_by_contraction_visibility() : orient_otherwise();
+    for (std::size_t i = 0; i < work_.size(); ++i)
     {
-      if(i < oriented_)
+      if (i < oriented_)
         op::make_unit(std::get<1>(work_[i]));
       else
       {
@@ -229,9 +229,10 @@ private:
     put_in_input_order();
     const std::size_t unoriented = size_ - oriented_;
     log_.stage("orient", watch.seconds(),
-               text + ": " + std::to_string(oriented_) + (o_.method == op::Method::none ? " kept, " : " oriented, ") +
-                 std::to_string(unoriented) + " unoriented");
-    if(unoriented > 0)
+               text + ": " + std::to_string(oriented_) +
+                 (o_.method == op::Method::none ? " kept, " : " oriented, ") + std::to_string(unoriented) +
+                 " unoriented");
+    if (unoriented > 0)
       log_.warning(op::unoriented_note(unoriented, non_finite, without_normal, o_.drop_unoriented));
   }
 
@@ -246,15 +247,15 @@ private:
     });
     bar_.finish();
     std::size_t voted = 0;
-    for(Entry& e : work_)
+    for (Entry& e : work_)
       std::get<3>(e) = votes[std::get<2>(e)];
-    for(std::size_t i = 0; i < oriented_; ++i)
+    for (std::size_t i = 0; i < oriented_; ++i)
       voted += std::get<3>(work_[i]) != 0 ? 1 : 0;
     std::string text = "contraction-visibility, " + std::to_string(o_.neighbors) + " neighbours, " +
                        (scanners_.empty() ? std::to_string(o_.viewpoint_count) + " viewpoints"
                                           : std::to_string(scanners_.size()) +
                                               (scanners_.size() == 1 ? " scanner position" : " scanner positions"));
-    if(oriented_ > 0)
+    if (oriented_ > 0)
       text += " (" + std::to_string(voted) + " points got a non-zero vote)";
     return text;
   }
@@ -266,10 +267,10 @@ private:
     const auto usable_end = std::stable_partition(work_.begin(), work_.end(),
                                                   [](const Entry& e) { return usable_normal(std::get<1>(e)); });
     oriented_ = std::size_t(usable_end - work_.begin());
-    if(o_.method == op::Method::none)
+    if (o_.method == op::Method::none)
       return "none (the normals are kept as they are)";
     std::size_t pieces = 0;
-    if(oriented_ > 0)
+    if (oriented_ > 0)
     {
       std::vector<Entry> usable(std::make_move_iterator(work_.begin()), std::make_move_iterator(usable_end));
       oriented_ = op::mst_orient_each_piece(usable, (unsigned int)o_.mst_neighbors, pieces);
@@ -284,9 +285,9 @@ private:
   void put_in_input_order()
   {
     points_.resize(size_);
-    for(Entry& e : work_)
+    for (Entry& e : work_)
       points_[std::get<2>(e)] = std::move(e);
-    for(Entry& e : non_finite_)
+    for (Entry& e : non_finite_)
       points_[std::get<2>(e)] = std::move(e);
     std::vector<Entry>().swap(work_);
     std::vector<Entry>().swap(non_finite_);
@@ -309,17 +310,17 @@ private:
 
   void render()
   {
-    if(o_.render.empty())
+    if (o_.render.empty())
       return;
     stage_ = "rendering";
     const Stopwatch watch;
     // All the points with finite coordinates: the view and the frame are the same whatever the method.
     std::vector<op::Vec3> positions, normals;
-    for(const Entry& e : points_)
+    for (const Entry& e : points_)
     {
       const Point& p = std::get<0>(e);
       const Vector& n = std::get<1>(e);
-      if(op::internal::finite(p))
+      if (op::internal::finite(p))
       {
         positions.push_back({{p.x(), p.y(), p.z()}});
         normals.push_back({{n.x(), n.y(), n.z()}});
@@ -331,7 +332,8 @@ private:
     settings.view = o_.view;
     settings.up = o_.up;
     bar_.start_untold("render");
-    const op::Render_result r = op::render_points(positions, normals, op::splat_radii(positions), settings, picture_temp_);
+    const op::Render_result r =
+      op::render_points(positions, normals, op::splat_radii(positions), settings, picture_temp_);
     bar_.finish();
     staged_.commit(o_.render);
     log_.stage("render", watch.seconds(), o_.render + ": " + op::render_summary(r, o_.width, o_.height));
@@ -339,7 +341,7 @@ private:
 
   void reconstruct()
   {
-    if(o_.reconstruct.empty())
+    if (o_.reconstruct.empty())
       return;
     stage_ = "reconstructing the surface";
     const Stopwatch watch;
@@ -347,7 +349,7 @@ private:
     const std::vector<Pwn> oriented = oriented_points();
     std::vector<Point> oriented_positions;
     oriented_positions.reserve(oriented.size());
-    for(const Pwn& pn : oriented)
+    for (const Pwn& pn : oriented)
       oriented_positions.push_back(pn.first);
     op::check_reconstructible(oriented_positions, "the set of oriented points");
     const double spacing = CGAL::compute_average_spacing<Concurrency>(
@@ -355,10 +357,10 @@ private:
     CGAL::Surface_mesh<Point> mesh;
     chatter_.str("");
     bar_.start_untold("reconstruct");
-    const bool reconstructed = op::poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
-                                                      CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing,
-                                                      o_.mesh_resolution);
-    if(!reconstructed || mesh.number_of_faces() == 0)
+    const bool reconstructed =
+      op::poisson_reconstruction(oriented, CGAL::First_of_pair_property_map<Pwn>(),
+                                 CGAL::Second_of_pair_property_map<Pwn>(), mesh, spacing, o_.mesh_resolution);
+    if (!reconstructed || mesh.number_of_faces() == 0)
     {
       const std::string why = first_line(chatter_.str());
       throw op::Error("Poisson reconstruction failed" + (why.empty() ? std::string() : ": " + why));
@@ -366,7 +368,7 @@ private:
     double mean_distance = 0.;
     const std::size_t trimmed = op::trim_far_faces(mesh, oriented_positions, o_.trim * spacing, mean_distance);
     bar_.finish();
-    if(mesh.number_of_faces() == 0)
+    if (mesh.number_of_faces() == 0)
       throw op::Error("no face of the Poisson surface lies within --trim " + format_number(o_.trim) +
                       " x the average spacing of the points");
     op::write_mesh(mesh_temp_, op::internal::lower_extension(o_.reconstruct), mesh, o_.ascii);
@@ -386,8 +388,8 @@ private:
   {
     std::vector<std::pair<Point, Vector>> oriented;
     oriented.reserve(oriented_);
-    for(const Entry& e : points_)
-      if(std::get<1>(e) != CGAL::NULL_VECTOR)
+    for (const Entry& e : points_)
+      if (std::get<1>(e) != CGAL::NULL_VECTOR)
         oriented.emplace_back(std::get<0>(e), std::get<1>(e));
     return oriented;
   }
@@ -403,8 +405,8 @@ private:
   };
   op::Staged_files staged_;
   std::string output_temp_, mesh_temp_, picture_temp_;
-  std::vector<Point> scanners_; // --viewpoints-file
-  std::size_t size_ = 0;        // INPUT's points
+  std::vector<Point> scanners_;   // --viewpoints-file
+  std::size_t size_ = 0;          // INPUT's points
   std::vector<Entry> work_;       // until orient()'s end: the points with finite coordinates
   std::vector<Entry> non_finite_; // and the others
   std::vector<Entry> points_;     // from orient()'s end: all of INPUT, in its order
@@ -443,7 +445,7 @@ int main(int argc, char** argv)
   try
   {
     const op::Options options = op::parse_options(argc, argv);
-    if(options.help)
+    if (options.help)
     {
       std::cout << op::help_text();
       return 0;
@@ -453,30 +455,31 @@ int main(int argc, char** argv)
     {
       run.run();
     }
-    catch(...)
+    catch (...)
     {
       written = run.written();
       throw;
     }
     return 0;
   }
-  catch(const op::Error& e)
+  catch (const op::Error& e)
   {
     return fail(": " + one_line(e.what()));
   }
-  catch(const CGAL::Failure_exception& e)
+  catch (const CGAL::Failure_exception& e)
   {
     // CGAL's message first when there is one, then the check and where it failed.
     const std::string where = e.filename() + ":" + std::to_string(e.line_number());
     const std::string message = one_line(e.message());
     const std::string check = e.expression().empty() ? std::string() : "check '" + e.expression() + "' failed in ";
-    return fail(" while " + stage + ": CGAL: " + (message.empty() ? check + where : message + " (" + check + where + ")"));
+    return fail(" while " + stage +
+                ": CGAL: " + (message.empty() ? check + where : message + " (" + check + where + ")"));
   }
-  catch(const std::bad_alloc&)
+  catch (const std::bad_alloc&)
   {
     return fail(" while " + stage + ": out of memory");
   }
-  catch(const std::exception& e)
+  catch (const std::exception& e)
   {
     return fail(" while " + stage + ": " + one_line(e.what()));
   }

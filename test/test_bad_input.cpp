@@ -187,8 +187,9 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
   std::vector<Indexed_point> data = orienters::indexed(s.points, s.true_normals);
   const std::vector<Indexed_point> before = data;
   const auto maps = [] {
-    return CGAL::parameters::orientation_parameters().point_map(orienters::Point_map()).normal_map(
-      orienters::Normal_map());
+    return CGAL::parameters::orientation_parameters()
+      .point_map(orienters::Point_map())
+      .normal_map(orienters::Normal_map());
   };
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_neighbors(0)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_neighbors(-3)), std::invalid_argument);
@@ -199,24 +200,28 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().attraction_weight(0.)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().contraction_weight(-1.)), std::invalid_argument);
   for (double gamma : {not_a_number, 0., -1.})
-    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(gamma)), std::invalid_argument);
+    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(gamma)),
+                 std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>())),
                std::invalid_argument);
-  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>{Point_3(infinity, 0, 0)})),
-               std::invalid_argument);
+  EXPECT_THROW(
+    CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>{Point_3(infinity, 0, 0)})),
+    std::invalid_argument);
   for (int count : {0, 7, 27})
     EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().number_of_viewcube_viewpoints(count)),
                  std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>())),
                std::invalid_argument);
-  EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>{1., 0.})),
-               std::invalid_argument);
+  EXPECT_THROW(
+    CGAL::orient_by_contraction_visibility(data, maps().confidence_weight_scales(std::vector<double>{1., 0.})),
+    std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoint_agreement_threshold(1.5)),
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoint_agreement_threshold(not_a_number)),
                std::invalid_argument);
   for (const double share : {0., -0.5, 1.5, not_a_number})
-    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().view_sample_share(share)), std::invalid_argument)
+    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().view_sample_share(share)),
+                 std::invalid_argument)
       << share;
   EXPECT_EQ(data, before);
 }

@@ -91,8 +91,8 @@ constexpr std::size_t unorientable_count = 3;
 template <typename Range, typename PointMap, typename NormalMap, typename Make>
 Outcome run_range(Range points, PointMap point_map, NormalMap normal_map, Make /* make element */)
 {
-  const auto first_unoriented = CGAL::orient_by_contraction_visibility(
-    points, CGAL::parameters::point_map(point_map).normal_map(normal_map));
+  const auto first_unoriented =
+    CGAL::orient_by_contraction_visibility(points, CGAL::parameters::point_map(point_map).normal_map(normal_map));
   Outcome o;
   o.unoriented = std::size_t(std::distance(first_unoriented, points.end()));
   for (const auto& element : points)
@@ -225,9 +225,9 @@ Outcome vector_of_pairs_old_interface(const Data<K>& d)
 {
   typedef std::pair<typename K::Point_3, typename K::Vector_3> Pwn;
   std::vector<Pwn> c = pairs<std::vector<Pwn> >(d);
-  const auto first_unoriented = CGAL::orient_by_contraction_visibility(
-    c, CGAL::First_of_pair_property_map<Pwn>(), CGAL::Second_of_pair_property_map<Pwn>(),
-    CGAL::parameters::number_of_neighbors(10));
+  const auto first_unoriented = CGAL::orient_by_contraction_visibility(c, CGAL::First_of_pair_property_map<Pwn>(),
+                                                                       CGAL::Second_of_pair_property_map<Pwn>(),
+                                                                       CGAL::parameters::number_of_neighbors(10));
   Outcome o;
   o.unoriented = std::size_t(std::distance(first_unoriented, c.end()));
   for (const Pwn& p : c)
@@ -284,8 +284,7 @@ void expect_correct(const Data<K>& d, const Outcome& o, double unit_tolerance)
 
 template <typename K>
 class Containers : public ::testing::Test
-{
-};
+{};
 typedef ::testing::Types<Cartesian_double, Epick, Cartesian_float> Kernels;
 TYPED_TEST_SUITE(Containers, Kernels);
 

@@ -35,9 +35,15 @@ double outward_after_orientation(const shapes::Sample& s, unsigned int pca_neigh
 
 } // namespace
 
-TEST(EndToEnd, Sphere) { EXPECT_GE(outward_after_orientation(shapes::sphere(20000, Point_3(1, 2, 3), 2., 1)), 0.999); }
+TEST(EndToEnd, Sphere)
+{
+  EXPECT_GE(outward_after_orientation(shapes::sphere(20000, Point_3(1, 2, 3), 2., 1)), 0.999);
+}
 
-TEST(EndToEnd, Torus) { EXPECT_GE(outward_after_orientation(shapes::torus(20000, Point_3(0, 0, 0), 1., 0.3, 2)), 0.995); }
+TEST(EndToEnd, Torus)
+{
+  EXPECT_GE(outward_after_orientation(shapes::torus(20000, Point_3(0, 0, 0), 1., 0.3, 2)), 0.995);
+}
 
 TEST(EndToEnd, TwoDisjointSpheresAreEachOrientedOutward)
 {
@@ -93,14 +99,14 @@ TEST(EndToEnd, ANoisyOpenSheetThatTheViewpointsDoNotDecideIsPropagated)
 TEST(EndToEnd, TheAgreementCheckKeepsAThinPlateAndASphere)
 {
   const shapes::Sample plate = shapes::plate(30000, 0.04, 6);
-  const std::vector<Vector_3> plate_oriented = orienters::contraction_visibility(
-    plate.points, ground_truth::pca_normals(plate.points, 10), nullptr,
-    CGAL::parameters::viewpoint_agreement_threshold(0.8));
+  const std::vector<Vector_3> plate_oriented =
+    orienters::contraction_visibility(plate.points, ground_truth::pca_normals(plate.points, 10), nullptr,
+                                      CGAL::parameters::viewpoint_agreement_threshold(0.8));
   EXPECT_GE(ground_truth::outward_share(plate_oriented, plate.true_normals), 0.97);
   const shapes::Sample sphere = shapes::sphere(20000, Point_3(1, 2, 3), 2., 1);
-  const std::vector<Vector_3> sphere_oriented = orienters::contraction_visibility(
-    sphere.points, ground_truth::pca_normals(sphere.points, 18), nullptr,
-    CGAL::parameters::viewpoint_agreement_threshold(0.8));
+  const std::vector<Vector_3> sphere_oriented =
+    orienters::contraction_visibility(sphere.points, ground_truth::pca_normals(sphere.points, 18), nullptr,
+                                      CGAL::parameters::viewpoint_agreement_threshold(0.8));
   EXPECT_GE(ground_truth::outward_share(sphere_oriented, sphere.true_normals), 0.999);
 }
 
@@ -118,9 +124,9 @@ TEST(EndToEnd, SolvingASubsetOrientsTheRestLikeTheWhole)
 
   // Nearby sheets: carried signs must not leak to the other side.
   const shapes::Sample plate = shapes::plate(30000, 0.04, 6);
-  const std::vector<Vector_3> plate_oriented = orienters::contraction_visibility(
-    plate.points, ground_truth::pca_normals(plate.points, 10), nullptr,
-    CGAL::parameters::maximum_number_of_solved_points(10000));
+  const std::vector<Vector_3> plate_oriented =
+    orienters::contraction_visibility(plate.points, ground_truth::pca_normals(plate.points, 10), nullptr,
+                                      CGAL::parameters::maximum_number_of_solved_points(10000));
   EXPECT_GE(ground_truth::outward_share(plate_oriented, plate.true_normals), 0.97);
 }
 
@@ -179,10 +185,10 @@ TEST(OpenScans, EachPointFacesItsOwnSensorGivenByTheViewpointMap)
     const auto sensor_map = boost::make_function_property_map<orienters::Indexed_point>(
       [&](const orienters::Indexed_point& e) { return sensor[std::get<2>(e)]; });
     std::size_t unoriented = 1;
-    const double up = ground_truth::outward_share(
-      orienters::contraction_visibility(sheet.points, normals, &unoriented,
-                                        CGAL::parameters::viewpoint_map(sensor_map)),
-      sheet.true_normals);
+    const double up =
+      ground_truth::outward_share(orienters::contraction_visibility(sheet.points, normals, &unoriented,
+                                                                    CGAL::parameters::viewpoint_map(sensor_map)),
+                                  sheet.true_normals);
     EXPECT_EQ(unoriented, 0u);
     EXPECT_GE(height > 0 ? up : 1. - up, 0.99) << "sensors at height " << height;
   }
@@ -243,7 +249,8 @@ struct Mesh_case
   double at_least; // share of points outward that the orienter must reach
 };
 
-class CgalMeshes : public ::testing::TestWithParam<Mesh_case> {};
+class CgalMeshes : public ::testing::TestWithParam<Mesh_case>
+{};
 
 // 50K points with PCA (k = 18) normals: the bar of the project's issue, and
 // never more than half a point below mst_orient_normals on the same normals.
@@ -254,7 +261,8 @@ TEST_P(CgalMeshes, AtLeastTheBarAndNotBelowMst)
   ASSERT_TRUE(ground_truth::load_mesh(std::string(CGAL_DATA_DIR) + "/meshes/" + c.name + ".off", mesh));
   const ground_truth::Sample s = ground_truth::sample_mesh(mesh, 50000, 1);
   const std::vector<Vector_3> unoriented = ground_truth::pca_normals(s.points, 18);
-  const double ours = ground_truth::outward_share(orienters::contraction_visibility(s.points, unoriented), s.true_normals);
+  const double ours =
+    ground_truth::outward_share(orienters::contraction_visibility(s.points, unoriented), s.true_normals);
   const double mst = ground_truth::outward_share(orienters::mst(s.points, unoriented, 18), s.true_normals);
   std::cout << c.name << ": contraction-visibility " << 100. * ours << " %, mst_orient_normals " << 100. * mst
             << " %" << std::endl;
@@ -264,8 +272,8 @@ TEST_P(CgalMeshes, AtLeastTheBarAndNotBelowMst)
 
 INSTANTIATE_TEST_SUITE_P(Data, CgalMeshes,
                          ::testing::Values(Mesh_case{"bunny00", 0.995}, Mesh_case{"armadillo", 0.995},
-                                           Mesh_case{"blade", 0.90}, Mesh_case{"man", 0.95},
-                                           Mesh_case{"lion", 0.99}, Mesh_case{"dino", 0.99}),
+                                           Mesh_case{"blade", 0.90}, Mesh_case{"man", 0.95}, Mesh_case{"lion", 0.99},
+                                           Mesh_case{"dino", 0.99}),
                          [](const ::testing::TestParamInfo<Mesh_case>& info) {
                            std::string name = info.param.name;
                            return name;
@@ -304,9 +312,9 @@ TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
     const auto parameters =
       CGAL::parameters::maximum_number_of_solved_points(solved).viewpoint_agreement_threshold(run.second);
     std::size_t total_calls = 0;
-    orienters::contraction_visibility(s.points, normals, nullptr,
-                                      parameters.callback(
-                                        std::function<bool(double)>([&](double) { return ++total_calls, true; })));
+    orienters::contraction_visibility(
+      s.points, normals, nullptr,
+      parameters.callback(std::function<bool(double)>([&](double) { return ++total_calls, true; })));
     // The last call reports 1 after everything is written: cancelling there is too late by design.
     for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
     {
@@ -314,8 +322,7 @@ TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
       const std::vector<orienters::Indexed_point> before = data;
       std::size_t calls = 0;
       const auto result = CGAL::orient_by_contraction_visibility(
-        data, parameters
-                .point_map(orienters::Point_map())
+        data, parameters.point_map(orienters::Point_map())
                 .normal_map(orienters::Normal_map())
                 .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));
       EXPECT_EQ(result, data.begin()) << cancel_at << " of " << total_calls << ", " << solved << " solved";

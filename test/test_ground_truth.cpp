@@ -22,16 +22,17 @@ static int failures = 0;
 static void check(bool ok, const std::string& what)
 {
   std::cout << (ok ? "ok:   " : "FAIL: ") << what << std::endl;
-  if (!ok) ++failures;
+  if (!ok)
+    ++failures;
 }
 
 // Share of i with |a_i . b_i| > threshold.
-static double share_aligned(const std::vector<gt::Vector_3>& a, const std::vector<gt::Vector_3>& b,
-                            double threshold)
+static double share_aligned(const std::vector<gt::Vector_3>& a, const std::vector<gt::Vector_3>& b, double threshold)
 {
   std::size_t good = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::abs(a[i] * b[i]) > threshold) ++good;
+    if (std::abs(a[i] * b[i]) > threshold)
+      ++good;
   return a.empty() ? 0. : double(good) / double(a.size());
 }
 
@@ -40,7 +41,8 @@ int main(int argc, char** argv)
   const std::string data = argc > 1 ? argv[1] : CGAL_DATA_DIR;
   const std::string path = data + "/meshes/bunny00.off";
   gt::Mesh mesh;
-  if (!gt::load_mesh(path, mesh)) {
+  if (!gt::load_mesh(path, mesh))
+  {
     std::cerr << "error: cannot read " << path << std::endl;
     return EXIT_FAILURE;
   }
@@ -50,7 +52,8 @@ int main(int argc, char** argv)
   gt::Sample s = gt::sample_mesh(mesh, n, 1);
   check(s.points.size() == n && s.true_normals.size() == n, "sample has n points and n normals");
   bool unit = true;
-  for (const auto& t : s.true_normals) unit = unit && std::abs(t.squared_length() - 1.) < 1e-6;
+  for (const auto& t : s.true_normals)
+    unit = unit && std::abs(t.squared_length() - 1.) < 1e-6;
   check(unit, "true normals are unit");
 
   const gt::Sample again = gt::sample_mesh(mesh, n, 1);
@@ -68,9 +71,9 @@ int main(int argc, char** argv)
 
   check(gt::outward_share(s.true_normals, s.true_normals) == 1., "outward share of the truth is 1");
   std::vector<gt::Vector_3> flipped;
-  for (const auto& t : s.true_normals) flipped.push_back(-t);
-  check(gt::outward_share(flipped, s.true_normals) == 0. &&
-            gt::consistent_share(flipped, s.true_normals) == 1.,
+  for (const auto& t : s.true_normals)
+    flipped.push_back(-t);
+  check(gt::outward_share(flipped, s.true_normals) == 0. && gt::consistent_share(flipped, s.true_normals) == 1.,
         "flipped truth: outward 0, consistent 1");
 
   gt::Sample noisy = s;

@@ -255,7 +255,8 @@ TEST_F(Properties, RerunsAndBothConcurrencyTagsGiveBitIdenticalOutput)
   const Random_input input = random_input(random);
   const std::vector<Vector_3> sequential =
     orienters::contraction_visibility<CGAL::Sequential_tag>(input.sample.points, input.unoriented);
-  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Sequential_tag>(input.sample.points, input.unoriented));
+  EXPECT_EQ(sequential,
+            orienters::contraction_visibility<CGAL::Sequential_tag>(input.sample.points, input.unoriented));
 #ifdef CGAL_LINKED_WITH_TBB
   const std::vector<Vector_3> parallel =
     orienters::contraction_visibility<CGAL::Parallel_tag>(input.sample.points, input.unoriented);

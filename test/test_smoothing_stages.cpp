@@ -40,7 +40,8 @@ TEST(Smoothing, FillsZeroConfidencePointsFromTheirNeighbours)
   const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 7);
   const internal::Neighborhoods nb =
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Solver_traits());
   const shapes::Half_confident half = shapes::half_confident(sphere);
   std::vector<Vector> smoothed;
   ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
@@ -92,7 +93,8 @@ TEST(MajorityRegions, AFlippedCapIsTheMinority)
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     EXPECT_EQ(majority[i], sphere.points[i].z() > 0.6 ? 0 : 1) << i;
   // The second smoothing then corrects the cap, keeping the majority as it is.
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Solver_traits());
   std::vector<Vector> smoothed;
   ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, smoothed));
   const std::vector<Vector> corrected = internal::flip(normals, smoothed);
@@ -113,7 +115,8 @@ TEST(MajorityRegions, TheFixedMajorityIsTheLimitOfLargeConfidences)
   const internal::Neighborhoods& nb = s.nb;
   const std::vector<Vector>& normals = s.normals;
   const std::vector<char>& majority = s.majority;
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Solver_traits());
   std::vector<Vector> fixed;
   ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, fixed));
   double previous_gap = std::numeric_limits<double>::infinity();

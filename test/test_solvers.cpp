@@ -46,7 +46,8 @@ Capped_sphere capped_sphere(std::size_t n, unsigned seed)
 {
   Capped_sphere s;
   s.sphere = shapes::sphere(n, Point(0, 0, 0), 0.8, seed);
-  s.neighborhoods = internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
+  s.neighborhoods =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
   for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
     s.normals.push_back(s.sphere.points[i].z() > 0.6 ? -s.sphere.true_normals[i] : s.sphere.true_normals[i]);
   return s;
@@ -189,7 +190,8 @@ TEST(ScreenedSolver, AnIterativeResultStoppedByItsLimitIsKept)
   internal::Screened_laplacian_solver<Iterative_traits> one_iteration(
     internal::combinatorial_laplacian(s.neighborhoods.graph), iterative(1e-12, 1));
   std::vector<Vector> smoothed;
-  EXPECT_TRUE(internal::smooth_normals(one_iteration, s.normals, std::vector<double>(s.normals.size(), 1e-3), smoothed));
+  EXPECT_TRUE(
+    internal::smooth_normals(one_iteration, s.normals, std::vector<double>(s.normals.size(), 1e-3), smoothed));
   ASSERT_EQ(smoothed.size(), s.normals.size());
   for (const Vector& v : smoothed)
     EXPECT_TRUE(std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()));
@@ -198,9 +200,9 @@ TEST(ScreenedSolver, AnIterativeResultStoppedByItsLimitIsKept)
 TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
 {
   const Capped_sphere surface = capped_sphere(20000, 11);
-  EXPECT_FALSE(internal::Default_screened_laplacian_solver(
-                 internal::combinatorial_laplacian(surface.neighborhoods.graph))
-                 .is_iterative());
+  EXPECT_FALSE(
+    internal::Default_screened_laplacian_solver(internal::combinatorial_laplacian(surface.neighborhoods.graph))
+      .is_iterative());
   // A sphere whose points are moved 3 % of its diagonal in random directions:
   // its neighbour graph is a shell of some thickness, and the factor fills in.
   shapes::Sample thick = shapes::sphere(20000, Point(0, 0, 0), 0.8, 12);
@@ -214,13 +216,15 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
   // The cloud's edges leave its tangent planes steeply enough to skip the factor's analysis, the surface's not.
   const double cloud_slope = internal::mean_edge_slope(cloud.graph, thick.points, thick.true_normals);
   EXPECT_GT(cloud_slope, internal::Default_screened_laplacian_solver::thick_edge_slope);
-  EXPECT_LT(internal::mean_edge_slope(surface.neighborhoods.graph, surface.sphere.points, surface.sphere.true_normals),
-            internal::Default_screened_laplacian_solver::thick_edge_slope);
+  EXPECT_LT(
+    internal::mean_edge_slope(surface.neighborhoods.graph, surface.sphere.points, surface.sphere.true_normals),
+    internal::Default_screened_laplacian_solver::thick_edge_slope);
   EXPECT_TRUE(
-    internal::Default_screened_laplacian_solver(internal::combinatorial_laplacian(cloud.graph), cloud_slope).is_iterative());
+    internal::Default_screened_laplacian_solver(internal::combinatorial_laplacian(cloud.graph), cloud_slope)
+      .is_iterative());
   // Either way the result is the factorisation's up to signs that barely matter.
   internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(cloud.graph),
-                                                           Direct_traits());
+                                                            Direct_traits());
   const shapes::Half_confident half = shapes::half_confident(thick);
   std::vector<Vector> by_default, by_factorisation;
   ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, by_default));
@@ -301,16 +305,16 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
     s.neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
   const auto must_agree = internal::reliable_edges(s.neighborhoods.graph, points, s.normals);
   internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(s.neighborhoods.graph),
-                                                           Direct_traits());
+                                                            Direct_traits());
   const auto smooth = [&](const std::vector<int>& votes, const std::vector<double>& scales, std::size_t& solves) {
     Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
     std::vector<Vector> oriented;
     std::size_t scales_done = 0;
     const internal::Smoothing_domain domain{s.neighborhoods.graph, component, number_of_components, must_agree,
                                             s.normals};
-    EXPECT_TRUE(internal::smooth_votes(counting, domain, internal::side_votes(s.normals, points, contracted, votes),
-                                       1., scales, [&](std::size_t) { return ++scales_done > 0; }, nullptr,
-                                       oriented));
+    EXPECT_TRUE(internal::smooth_votes(
+      counting, domain, internal::side_votes(s.normals, points, contracted, votes), 1., scales,
+      [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
     EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
     solves = counting.solves;
     return oriented;

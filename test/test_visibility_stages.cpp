@@ -80,7 +80,8 @@ TEST(Normalization, CentresTheBoxAndScalesItsDiagonalTo1_6)
   for (double offset : {0., 1e6, -3e12})
     for (double size : {1e-300, 1e-3, 1., 1e300})
     {
-      const std::vector<Point> points = {Point(offset, offset, offset), Point(offset + size, offset + 2 * size, offset),
+      const std::vector<Point> points = {Point(offset, offset, offset),
+                                         Point(offset + size, offset + 2 * size, offset),
                                          Point(offset + size / 2, offset, offset + 3 * size)};
       if (offset != 0. && size < 1e-3 * std::abs(offset))
         continue; // not representable around that offset
@@ -135,7 +136,8 @@ TEST(Neighborhoods, Eq3FilterDropsNeighboursOnANearbySheet)
 
 TEST(Neighborhoods, GraphIsSymmetricAndComponentsAreSeparated)
 {
-  shapes::Sample two = shapes::join(shapes::sphere(800, Point(0, 0, 0), 1., 1), shapes::sphere(800, Point(5, 0, 0), 1., 2));
+  shapes::Sample two =
+    shapes::join(shapes::sphere(800, Point(0, 0, 0), 1., 1), shapes::sphere(800, Point(5, 0, 0), 1., 2));
   const internal::Neighborhoods nb =
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(two.points, two.true_normals, 10);
   for (std::size_t i = 0; i < two.points.size(); ++i)
@@ -148,8 +150,8 @@ TEST(Neighborhoods, GraphIsSymmetricAndComponentsAreSeparated)
     }
   }
   std::size_t count = 0;
-  const std::vector<std::size_t> component =
-    internal::label_components(nb.graph, [](std::size_t, std::size_t) { return true; }, count);
+  const std::vector<std::size_t> component = internal::label_components(
+    nb.graph, [](std::size_t, std::size_t) { return true; }, count);
   EXPECT_EQ(count, 2u);
   EXPECT_NE(component.front(), component.back());
 }
@@ -173,7 +175,8 @@ TEST(Contraction, MovesSpherePointsInwardOnAverage)
   const std::vector<Point> points = normalized(sphere.points);
   const internal::Neighborhoods nb =
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(points, sphere.true_normals, 10);
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph), Solver_traits());
+  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Solver_traits());
   std::vector<Point> contracted;
   ASSERT_TRUE(internal::contract_points(solver, points, 1. / (5. * nb.mean_extent), 2., contracted));
   double radial_shift = 0.;
@@ -220,7 +223,8 @@ TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
   const Contracted_sphere s = contracted_sphere();
   std::vector<int> votes;
   ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
-    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., 1., [](std::size_t) { return true; }, votes));
+    s.sphere.points, s.contracted, internal::viewcube_viewpoints(), 1., 1., [](std::size_t) { return true; },
+    votes));
   for (int vote : votes)
     EXPECT_GE(vote, 0) << "a contracted point inside the sphere was seen";
   const Voted_points count = s.count_voted(votes);
@@ -240,8 +244,8 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     normals.push_back(i % 2 ? sphere.true_normals[i] : -sphere.true_normals[i]);
   std::vector<int> facing;
-  ASSERT_TRUE(internal::facing_votes<CGAL::Sequential_tag>(sphere.points, normals, {Point(0, 0, 3)}, 1.,
-                                                           [](std::size_t) { return true; }, facing));
+  ASSERT_TRUE(internal::facing_votes<CGAL::Sequential_tag>(
+    sphere.points, normals, {Point(0, 0, 3)}, 1., [](std::size_t) { return true; }, facing));
   // Hidden point removal also sees a few points just past the horizon, at grazing angles.
   std::size_t seen = 0, right = 0;
   for (std::size_t i = 0; i < facing.size(); ++i)
@@ -343,7 +347,8 @@ TEST(VisibilityVoting, CancelStopsBetweenRounds)
   std::vector<int> votes;
   std::size_t calls = 0;
   EXPECT_FALSE(internal::visibility_votes<CGAL::Sequential_tag>(
-    sphere.points, sphere.points, internal::viewcube_viewpoints(), 1., 1., [&](std::size_t) { return ++calls < 3; }, votes));
+    sphere.points, sphere.points, internal::viewcube_viewpoints(), 1., 1., [&](std::size_t) { return ++calls < 3; },
+    votes));
   EXPECT_EQ(calls, 3u);
 }
 
@@ -417,7 +422,7 @@ TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearl
   EXPECT_EQ(count_up(down, 0, 500), 0u);
   // A piece of no more points than the tree's neighbours keeps the visibility result.
   std::vector<Vector> small(oriented);
-  internal::orient_piece_by_spanning_tree(points, normals, std::vector<std::size_t>(piece.begin(), piece.begin() + 18),
-                                          small);
+  internal::orient_piece_by_spanning_tree(points, normals,
+                                          std::vector<std::size_t>(piece.begin(), piece.begin() + 18), small);
   EXPECT_EQ(small, oriented);
 }

@@ -25,10 +25,11 @@ namespace benchmark {
 
 // An orienter of the comparison: its child task (also the name of its pictures), its name in
 // table columns and its full name.
-struct Method {
+struct Method
+{
   std::string task, label, title;
-  double accuracy_timeout;  // seconds per accuracy case before the child is killed ("timeout")
-  double scale_timeout;     // the same for a scale row
+  double accuracy_timeout; // seconds per accuracy case before the child is killed ("timeout")
+  double scale_timeout;    // the same for a scale row
 };
 
 // MST and ours, at these indices of Context::methods.
@@ -59,27 +60,31 @@ inline const Method before_method = {"contraction_visibility_before", "ours befo
 inline std::string open3d_version()
 {
   FILE* pipe = popen("'" OPEN3D_PYTHON "' -c 'import open3d; print(open3d.__version__)' 2>/dev/null", "r");
-  if (!pipe) return "";
+  if (!pipe)
+    return "";
   char buffer[64] = "";
   const bool read = std::fgets(buffer, sizeof buffer, pipe) != nullptr;
   std::string version = pclose(pipe) == 0 && read ? buffer : "";
-  while (!version.empty() && std::isspace(static_cast<unsigned char>(version.back()))) version.pop_back();
+  while (!version.empty() && std::isspace(static_cast<unsigned char>(version.back())))
+    version.pop_back();
   return version;
 }
 
 // What the runs share: the children's exchange folder and the methods of every row.
-struct Context {
+struct Context
+{
   Exchange exchange;
-  std::vector<Method> methods = compared_methods();  // main appends Open3D when its module imports
+  std::vector<Method> methods = compared_methods(); // main appends Open3D when its module imports
 };
 
 // Result of one orienter on one input.
-struct Orientation {
+struct Orientation
+{
   bool ok = false;
   std::string error;
   double outward = 0., consistent = 0., seconds = 0., memory_mb = 0.;
   std::size_t unoriented = 0;
-  std::vector<Stage_time> stages;  // ours
+  std::vector<Stage_time> stages; // ours
   std::vector<Vector_3> normals;
 };
 
@@ -91,7 +96,8 @@ inline Orientation orient(Exchange& exchange, const Method& method, const gt::Sa
   Orientation o;
   o.ok = r.ok;
   o.error = r.error;
-  if (!r.ok) return o;
+  if (!r.ok)
+    return o;
   o.seconds = r.seconds;
   o.memory_mb = r.memory_mb;
   o.unoriented = r.unoriented;
@@ -103,7 +109,8 @@ inline Orientation orient(Exchange& exchange, const Method& method, const gt::Sa
 }
 
 // Distance of a reconstruction to the true mesh, in % of the bbox diagonal of the true mesh.
-struct Distance {
+struct Distance
+{
   bool ok = false;
   std::string error;
   double to_truth = 0., from_truth = 0., mean = 0., seconds = 0.;
@@ -118,7 +125,8 @@ inline double mean_distance(const Mesh& a, const Mesh& b, std::size_t n)
   tree.accelerate_distance_queries();
   const gt::Sample s = gt::sample_mesh(a, n, 7);
   double sum = 0.;
-  for (const Point_3& p : s.points) sum += std::sqrt(tree.squared_distance(p));
+  for (const Point_3& p : s.points)
+    sum += std::sqrt(tree.squared_distance(p));
   return s.points.empty() ? 0. : sum / double(s.points.size());
 }
 
@@ -130,7 +138,11 @@ inline Distance reconstruct(Exchange& exchange, const gt::Sample& s, const std::
   Distance d;
   Child_result r = run_child(exchange, "poisson", s.points, normals, timeout);
   d.seconds = r.seconds;
-  if (!r.ok) { d.error = r.error; return d; }
+  if (!r.ok)
+  {
+    d.error = r.error;
+    return d;
+  }
   std::vector<Point_3> vertices(truth.points().begin(), truth.points().end());
   const double scale = 100. / gt::bbox_diagonal(vertices);
   const std::size_t samples = 20000;
@@ -149,29 +161,32 @@ inline std::vector<Vector_3> estimate(const std::string& estimator, const std::v
 }
 
 // One accuracy row: a case, a normal estimator, every method's orientation.
-struct Accuracy_row {
+struct Accuracy_row
+{
   std::string model, defect, estimator;
   std::size_t n = 0;
-  double input_outward = 0.;         // outward share of the unoriented normals given to every method
-  std::vector<Orientation> results;  // one per Context::methods
-  Orientation before;                // before_method; not ok (not run) but on PCA rows
+  double input_outward = 0.;        // outward share of the unoriented normals given to every method
+  std::vector<Orientation> results; // one per Context::methods
+  Orientation before;               // before_method; not ok (not run) but on PCA rows
 };
 
 // One Poisson row: distances of the reconstructions from the true normals and from each method's.
-struct Poisson_row {
+struct Poisson_row
+{
   std::string name;
   std::size_t n = 0;
   Distance truth;
-  std::vector<Distance> results;  // one per Context::methods
+  std::vector<Distance> results; // one per Context::methods
 };
 
 // One scale row.
-struct Scale_row {
+struct Scale_row
+{
   std::size_t n = 0;
   double estimation_seconds = 0.;
-  std::vector<Orientation> results;  // one per Context::methods
-  Orientation all_solved;            // all_solved_method; not ok (not run) above all_solved_up_to
-  double agreement = 0.;             // share of points where ours and all_solved agree in sign
+  std::vector<Orientation> results; // one per Context::methods
+  Orientation all_solved;           // all_solved_method; not ok (not run) above all_solved_up_to
+  double agreement = 0.;            // share of points where ours and all_solved agree in sign
 };
 
 } // namespace benchmark

@@ -36,9 +36,12 @@ inline std::string file_name(const std::string& name)
 {
   std::string f;
   for (const char ch : name)
-    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.') f += ch;
-    else if (!f.empty() && f.back() != '_') f += '_';
-  while (!f.empty() && f.back() == '_') f.pop_back();
+    if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.')
+      f += ch;
+    else if (!f.empty() && f.back() != '_')
+      f += '_';
+  while (!f.empty() && f.back() == '_')
+    f.pop_back();
   return f;
 }
 
@@ -48,9 +51,11 @@ inline bool write_ply(const std::string& path, const std::vector<Point_3>& point
 {
   using Pwn = std::pair<Point_3, Vector_3>;
   std::vector<Pwn> pwn(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) pwn[i] = Pwn(points[i], normals[i]);
-  return CGAL::IO::write_PLY(path, pwn, CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>())
-                                            .normal_map(CGAL::Second_of_pair_property_map<Pwn>()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+    pwn[i] = Pwn(points[i], normals[i]);
+  return CGAL::IO::write_PLY(path, pwn,
+                             CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pwn>())
+                               .normal_map(CGAL::Second_of_pair_property_map<Pwn>()));
 }
 
 // Pictures of case c: its unoriented normals and each method's oriented ones, the very normals
@@ -61,42 +66,52 @@ inline std::string render_case(const Context& context, const Case& c, const Pict
                                const Accuracy_row& row, const std::vector<Vector_3>& input,
                                const std::string& output_dir, bool& ok)
 {
-  struct Picture {
+  struct Picture
+  {
     std::string name, caption;
-    const std::vector<Vector_3>* normals;  // nullptr: the method failed, nothing to draw
+    const std::vector<Vector_3>* normals; // nullptr: the method failed, nothing to draw
   };
   std::vector<Picture> pictures = {
-      {"unoriented", "unoriented " + row.estimator + " normals: " + fixed(100. * row.input_outward, 2) + " % outward",
-       &input}};
-  for (std::size_t m = 0; m < context.methods.size(); ++m) {
+    {"unoriented", "unoriented " + row.estimator + " normals: " + fixed(100. * row.input_outward, 2) + " % outward",
+     &input}};
+  for (std::size_t m = 0; m < context.methods.size(); ++m)
+  {
     const Orientation& o = row.results[m];
     const Method& method = context.methods[m];
     pictures.push_back({method.task,
                         method.title + ": " +
-                            (o.ok ? fixed(100. * o.outward, 2) + " % outward" + unoriented_note(o)
-                                  : "failed (" + short_error(o.error) + ")"),
+                          (o.ok ? fixed(100. * o.outward, 2) + " % outward" + unoriented_note(o)
+                                : "failed (" + short_error(o.error) + ")"),
                         o.ok ? &o.normals : nullptr});
   }
   const std::string stem = "benchmark_" + file_name(c.name()), rendered = context.exchange.folder + "/rendered.ply";
   std::string images = "|", alignment = "|", captions = "|";
-  for (const Picture& p : pictures) {
+  for (const Picture& p : pictures)
+  {
     const std::string ply = std::string(BENCHMARK_CASES_DIR) + "/" + stem + "_" + p.name + ".ply";
     std::string cell;
-    if (p.normals && !write_ply(ply, c.sample.points, *p.normals)) {
+    if (p.normals && !write_ply(ply, c.sample.points, *p.normals))
+    {
       std::cerr << "orientation_benchmark: error: cannot write " << ply << std::endl;
       ok = false;
-    } else if (p.normals) {
-      for (const auto& [suffix, direction] : how.views) {
+    }
+    else if (p.normals)
+    {
+      for (const auto& [suffix, direction] : how.views)
+      {
         const std::string png = "images/" + stem + "_" + p.name + suffix + ".png";
         const std::string command = "'" ORIENT_POINTS "' '" + ply + "' -o '" + rendered +
                                     "' --normals input --method none --quiet --size " + how.size +
-                                    (direction.empty() ? "" : " --view " + direction) + " --render '" +
-                                    output_dir + "/" + png + "'";
-        if (std::system(command.c_str()) == 0) {
+                                    (direction.empty() ? "" : " --view " + direction) + " --render '" + output_dir +
+                                    "/" + png + "'";
+        if (std::system(command.c_str()) == 0)
+        {
           cell += " ![" + c.name() + ", " + p.name + suffix + "](" + png + ")";
-        } else {
-          std::cerr << "orientation_benchmark: error: cannot render " << ply << " into " << output_dir << "/"
-                    << png << std::endl;
+        }
+        else
+        {
+          std::cerr << "orientation_benchmark: error: cannot render " << ply << " into " << output_dir << "/" << png
+                    << std::endl;
           ok = false;
         }
         std::remove(rendered.c_str());

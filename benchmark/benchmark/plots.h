@@ -30,13 +30,16 @@ inline bool plot(const Context& context, const std::string& dir, const std::vect
   const std::string noise_dat = folder + "/noise.dat";
   {
     std::ofstream d(noise_dat);
-    for (const std::string& m : noise_models) {
+    for (const std::string& m : noise_models)
+    {
       d << "\"" << m << "\"\n";
       for (const std::string level : {"clean", "noise 0.5%", "noise 1%", "noise 3%"})
         for (const auto& r : rows)
-          if (r.model == m && r.defect == level && r.estimator == "PCA") {
+          if (r.model == m && r.defect == level && r.estimator == "PCA")
+          {
             d << (level == "clean" ? 0. : std::atof(level.c_str() + 6));
-            for (const Orientation& o : r.results) d << ' ' << value(o, 100. * o.outward);
+            for (const Orientation& o : r.results)
+              d << ' ' << value(o, 100. * o.outward);
             d << '\n';
           }
       d << "\n\n";
@@ -46,20 +49,24 @@ inline bool plot(const Context& context, const std::string& dir, const std::vect
   const std::string time_dat = folder + "/time_noise.dat";
   {
     std::ofstream d(time_dat);
-    for (const std::string level : {"clean", "noise 0.5%", "noise 1%", "noise 3%"}) {
+    for (const std::string level : {"clean", "noise 0.5%", "noise 1%", "noise 3%"})
+    {
       std::vector<double> sum(all.size() + 1, 0.);
       std::vector<std::size_t> count(all.size() + 1, 0);
       for (const auto& r : rows)
         if (r.defect == level && r.estimator == "PCA")
-          for (std::size_t m = 0; m <= all.size(); ++m) {
+          for (std::size_t m = 0; m <= all.size(); ++m)
+          {
             const Orientation& o = m < all.size() ? r.results[m] : r.before;
-            if (o.ok) {
+            if (o.ok)
+            {
               sum[m] += o.seconds;
               ++count[m];
             }
           }
       d << (level == "clean" ? 0. : std::atof(level.c_str() + 6));
-      for (std::size_t m = 0; m <= all.size(); ++m) d << ' ' << (count[m] ? sum[m] / double(count[m]) : NAN);
+      for (std::size_t m = 0; m <= all.size(); ++m)
+        d << ' ' << (count[m] ? sum[m] / double(count[m]) : NAN);
       d << '\n';
     }
   }
@@ -67,10 +74,13 @@ inline bool plot(const Context& context, const std::string& dir, const std::vect
   const std::string scale_dat = folder + "/scale.dat";
   {
     std::ofstream d(scale_dat);
-    for (const auto& r : scale) {
+    for (const auto& r : scale)
+    {
       d << r.n;
-      for (const Orientation& o : r.results) d << ' ' << value(o, o.seconds);
-      for (const Orientation& o : r.results) d << ' ' << value(o, o.memory_mb);
+      for (const Orientation& o : r.results)
+        d << ' ' << value(o, o.seconds);
+      for (const Orientation& o : r.results)
+        d << ' ' << value(o, o.memory_mb);
       d << '\n';
     }
   }
@@ -88,7 +98,8 @@ inline bool plot(const Context& context, const std::string& dir, const std::vect
     std::ofstream g(script);
     g << "set terminal pngcairo size " << 600 * methods << ",500 font ',10' noenhanced\n"
       << "set output '" << dir << "/benchmark_accuracy_noise.png'\n"
-      << "set multiplot layout 1," << methods << " title 'Share of outward normals against noise (PCA normals, k = 18)'\n"
+      << "set multiplot layout 1," << methods
+      << " title 'Share of outward normals against noise (PCA normals, k = 18)'\n"
       << "set xlabel 'noise: displacement in % of the bounding-box diagonal'\nset ylabel 'outward %'\n"
       << "set yrange [0:100]\nset xrange [-0.1:3.1]\nset grid\nset key bottom left\n";
     for (std::size_t m = 0; m < methods; ++m)
@@ -111,12 +122,13 @@ inline bool plot(const Context& context, const std::string& dir, const std::vect
       << "set output '" << dir << "/benchmark_scale.png'\n"
       << "set multiplot layout 1,2 title 'Cost against size (" << scale_model << ", PCA normals)'\n"
       << "set logscale xy\nset xrange [*:*]\nset yrange [*:*]\nset grid\nset key top left\nset xlabel 'points'\n"
-      << "set title 'orientation time'\nset ylabel 'seconds'\n" << lines(2)
-      << "set title 'peak memory (extra resident set)'\nset ylabel 'MB'\n" << lines(2 + methods)
-      << "unset multiplot\n";
+      << "set title 'orientation time'\nset ylabel 'seconds'\n"
+      << lines(2) << "set title 'peak memory (extra resident set)'\nset ylabel 'MB'\n"
+      << lines(2 + methods) << "unset multiplot\n";
   }
   const bool ok = std::system(("gnuplot '" + script + "'").c_str()) == 0;
-  for (const std::string& file : {noise_dat, scale_dat, time_dat, script}) std::remove(file.c_str());
+  for (const std::string& file : {noise_dat, scale_dat, time_dat, script})
+    std::remove(file.c_str());
   return ok;
 }
 

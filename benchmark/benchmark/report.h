@@ -37,9 +37,10 @@ inline bool is_value_name(const std::string& name)
 }
 
 // The templates a run fills, read before it runs so that a missing one stops it at once.
-struct Templates {
-  std::string results;   // results_page.md, or quick_results.md for --quick
-  std::string pictures;  // pictures.md
+struct Templates
+{
+  std::string results;  // results_page.md, or quick_results.md for --quick
+  std::string pictures; // pictures.md
 };
 
 // The text of the template file name, or false with error set.
@@ -48,7 +49,8 @@ inline bool read_template(const std::string& name, std::string& text, std::strin
   const std::string path = std::string(BENCHMARK_TEMPLATE_DIR) + "/" + name;
   std::ifstream in(path, std::ios::binary);
   std::ostringstream buffer;
-  if (!in || !(buffer << in.rdbuf())) {
+  if (!in || !(buffer << in.rdbuf()))
+  {
     error = "cannot read template " + path;
     return false;
   }
@@ -69,21 +71,25 @@ inline bool fill_template(const std::string& source, const Template_values& valu
                           std::string& error)
 {
   text.clear();
-  for (std::size_t i = 0; i < source.size();) {
+  for (std::size_t i = 0; i < source.size();)
+  {
     const std::size_t end = source[i] == '@' ? source.find('@', i + 1) : std::string::npos;
     const std::string key = end == std::string::npos ? "" : source.substr(i + 1, end - i - 1);
-    if (!is_value_name(key)) {
+    if (!is_value_name(key))
+    {
       text += source[i++];
       continue;
     }
     const auto value = values.find(key);
-    if (value == values.end()) {
+    if (value == values.end())
+    {
       error = "a template names @" + key + "@, which the benchmark does not give";
       return false;
     }
     text += value->second;
     i = end + 1;
-    if (!value->second.empty() && value->second.back() == '\n' && i < source.size() && source[i] == '\n') ++i;
+    if (!value->second.empty() && value->second.back() == '\n' && i < source.size() && source[i] == '\n')
+      ++i;
   }
   return true;
 }
@@ -94,12 +100,13 @@ inline std::string open3d_note(const std::string& version)
   return version.empty() ? "Open3D was not installed (`" OPEN3D_PYTHON " -c \"import open3d\"` failed; Debian: "
                            "python3-open3d): no Open3D column.\n"
                          : "Open3D " + version + ": `PointCloud.orient_normals_consistent_tangent_plane(" +
-                               std::to_string(k_normals) + ")` run by benchmark/open3d_orient.py, stopped after " +
-                               fixed(open3d_accuracy_timeout, 0) + " s per accuracy case (\"timeout\").\n";
+                             std::to_string(k_normals) + ")` run by benchmark/open3d_orient.py, stopped after " +
+                             fixed(open3d_accuracy_timeout, 0) + " s per accuracy case (\"timeout\").\n";
 }
 
 // What a run measured, for its results.
-struct Results {
+struct Results
+{
   const Context& context;
   const Case_lists& lists;
   const Accuracy_results& accuracy;
@@ -136,18 +143,22 @@ inline bool quick_results(const Templates& templates, const Results& results, co
 {
   Template_values values = result_values(results, false);
   values["POINTS"] = std::to_string(results.lists.points);
-  if (!fill_template(templates.results, values, text, error)) return false;
-  if (pictures_folder.empty()) return true;
+  if (!fill_template(templates.results, values, text, error))
+    return false;
+  if (pictures_folder.empty())
+    return true;
   std::string pictures;
-  if (!pictures_section(templates, results.accuracy, " (in " + pictures_folder + ")", pictures, error)) return false;
+  if (!pictures_section(templates, results.accuracy, " (in " + pictures_folder + ")", pictures, error))
+    return false;
   text += "\n" + pictures;
   return true;
 }
 
 // Facts of the full run that its page states beside the tables.
-struct Run_facts {
-  bool open3d = false;  // Open3D was compared
-  bool large = false;   // --large
+struct Run_facts
+{
+  bool open3d = false; // Open3D was compared
+  bool large = false;  // --large
   std::string date;
   unsigned hardware_threads = 0;
   double minutes = 0.;
@@ -155,13 +166,14 @@ struct Run_facts {
 };
 
 // The page of the full run.
-inline bool results_page(const Templates& templates, const Results& results, const Run_facts& facts, std::string& text,
-                         std::string& error)
+inline bool results_page(const Templates& templates, const Results& results, const Run_facts& facts,
+                         std::string& text, std::string& error)
 {
   const std::vector<Accuracy_row>& rows = results.accuracy.rows;
   Template_values values = result_values(results, true);
   std::string pictures;
-  if (!pictures_section(templates, results.accuracy, "", pictures, error)) return false;
+  if (!pictures_section(templates, results.accuracy, "", pictures, error))
+    return false;
   values.insert({{"OTHER_METHODS", facts.open3d ? "mst_orient_normals and Open3D" : "mst_orient_normals"},
                  {"OPTIONS", facts.large ? " --large" : ""},
                  {"DATE", facts.date},

@@ -23,11 +23,12 @@
 namespace benchmark {
 
 // What the accuracy run gives the report.
-struct Accuracy_results {
+struct Accuracy_results
+{
   std::vector<Accuracy_row> rows;
   std::vector<Poisson_row> poisson;
-  std::string pictures_md;  // the Markdown of the pictures
-  bool pictures_ok = true;  // false if a picture failed
+  std::string pictures_md; // the Markdown of the pictures
+  bool pictures_ok = true; // false if a picture failed
 };
 
 // Scores every method on every case with every estimator of lists. With the first estimator,
@@ -40,8 +41,10 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
   const std::vector<std::string>& estimators = lists.estimators;
   Accuracy_results results;
   std::size_t done = 0;
-  for (const Case& c : cases) {
-    for (const std::string& estimator : estimators) {
+  for (const Case& c : cases)
+  {
+    for (const std::string& estimator : estimators)
+    {
       ++done;
       Accuracy_row row;
       row.model = c.model;
@@ -54,10 +57,12 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
         row.results.push_back(orient(context.exchange, m, c.sample, normals, m.accuracy_timeout));
       if (estimator == "PCA")
         row.before = orient(context.exchange, before_method, c.sample, normals, before_method.accuracy_timeout);
-      else row.before.error = "not run";
+      else
+        row.before.error = "not run";
       std::cerr << "[" << done << "/" << cases.size() * estimators.size() << "] " << c.name() << " " << estimator
                 << " n=" << row.n << ":";
-      for (std::size_t m = 0; m < methods.size(); ++m) {
+      for (std::size_t m = 0; m < methods.size(); ++m)
+      {
         const Orientation& o = row.results[m];
         std::cerr << (m == 0 ? " " : ", ") << methods[m].label << " " << percent(o, o.outward) << " % in "
                   << seconds(o) << " s";
@@ -67,24 +72,30 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
                   << seconds(row.before) << " s";
       std::cerr << std::endl;
       for (std::size_t m = 0; m < methods.size(); ++m)
-        if (!row.results[m].ok) std::cerr << "    " << methods[m].label << " failed: " << row.results[m].error << std::endl;
+        if (!row.results[m].ok)
+          std::cerr << "    " << methods[m].label << " failed: " << row.results[m].error << std::endl;
       const bool first = estimator == estimators.front();
-      if (first && std::find(lists.poisson_cases.begin(), lists.poisson_cases.end(), c.name()) !=
-                       lists.poisson_cases.end()) {
+      if (first &&
+          std::find(lists.poisson_cases.begin(), lists.poisson_cases.end(), c.name()) != lists.poisson_cases.end())
+      {
         Poisson_row p;
         p.name = c.name() + " " + estimator;
         p.n = row.n;
         p.truth = reconstruct(context.exchange, c.sample, c.sample.true_normals, c.source->mesh, 900);
-        for (const Orientation& o : row.results) {
+        for (const Orientation& o : row.results)
+        {
           Distance d;
-          if (o.ok) d = reconstruct(context.exchange, c.sample, o.normals, c.source->mesh, 900);
-          else d.error = "no normals";
+          if (o.ok)
+            d = reconstruct(context.exchange, c.sample, o.normals, c.source->mesh, 900);
+          else
+            d.error = "no normals";
           p.results.push_back(d);
         }
         const auto mean = [](const Distance& d) { return d.ok ? fixed(d.mean, 3) : d.error; };
         double reconstruction_seconds = p.truth.seconds;
         std::cerr << "    Poisson mean distance (% diag): truth " << mean(p.truth);
-        for (std::size_t m = 0; m < methods.size(); ++m) {
+        for (std::size_t m = 0; m < methods.size(); ++m)
+        {
           std::cerr << ", " << methods[m].label << " " << mean(p.results[m]);
           reconstruction_seconds += p.results[m].seconds;
         }
@@ -95,8 +106,9 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
                                          [&](const Picture_case& p) { return p.name == c.name(); });
       if (first && !output_dir.empty() && pictured != lists.picture_cases.end())
         results.pictures_md +=
-            "\n" + render_case(context, c, *pictured, row, normals, output_dir, results.pictures_ok);
-      for (Orientation& o : row.results) {
+          "\n" + render_case(context, c, *pictured, row, normals, output_dir, results.pictures_ok);
+      for (Orientation& o : row.results)
+      {
         o.normals.clear();
         o.normals.shrink_to_fit();
       }
@@ -111,7 +123,8 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
 inline std::vector<Scale_row> run_scale(Context& context, const Model& model, const std::vector<std::size_t>& sizes)
 {
   std::vector<Scale_row> rows;
-  for (std::size_t n : sizes) {
+  for (std::size_t n : sizes)
+  {
     Scale_row row;
     row.n = n;
     const gt::Sample s = gt::sample_mesh(model.mesh, n, 11);
@@ -121,22 +134,29 @@ inline std::vector<Scale_row> run_scale(Context& context, const Model& model, co
     timer.stop();
     row.estimation_seconds = timer.time();
     std::cerr << "[scale] " << model.name << " n=" << n << ":";
-    for (const Method& m : context.methods) {
+    for (const Method& m : context.methods)
+    {
       row.results.push_back(orient(context.exchange, m, s, normals, m.scale_timeout));
       const Orientation& o = row.results.back();
-      std::cerr << " " << m.label << " " << seconds(o) << " s " << megabytes(o) << " MB " << percent(o, o.outward) << " %";
+      std::cerr << " " << m.label << " " << seconds(o) << " s " << megabytes(o) << " MB " << percent(o, o.outward)
+                << " %";
     }
-    if (n <= all_solved_up_to) {
+    if (n <= all_solved_up_to)
+    {
       row.all_solved = orient(context.exchange, all_solved_method, s, normals, all_solved_method.scale_timeout);
       const Orientation &all = row.all_solved, &ours = row.results[ours_index];
-      if (all.ok && ours.ok) row.agreement = 1. - double(orienters::sign_differences(all.normals, ours.normals)) / double(n);
+      if (all.ok && ours.ok)
+        row.agreement = 1. - double(orienters::sign_differences(all.normals, ours.normals)) / double(n);
       std::cerr << " " << all_solved_method.label << " " << seconds(all) << " s " << megabytes(all) << " MB "
                 << percent(all, all.outward) << " %";
-    } else {
+    }
+    else
+    {
       row.all_solved.error = "not run";
     }
     std::cerr << std::endl;
-    for (Orientation& o : row.results) {
+    for (Orientation& o : row.results)
+    {
       o.normals.clear();
       o.normals.shrink_to_fit();
     }

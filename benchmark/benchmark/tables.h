@@ -41,7 +41,8 @@ inline std::string megabytes(const Orientation& o) { return o.ok ? fixed(o.memor
 
 inline std::string distances(const Distance& d)
 {
-  if (!d.ok) return short_error(d.error) + " | | ";
+  if (!d.ok)
+    return short_error(d.error) + " | | ";
   return fixed(d.to_truth, 2) + " | " + fixed(d.from_truth, 2) + " | " + fixed(d.mean, 3);
 }
 
@@ -62,7 +63,8 @@ inline std::string method_columns(const std::vector<Method>& methods, const std:
 {
   std::string t;
   for (const Method& m : methods)
-    for (const std::string& h : headers) t += " " + m.label + " " + h + " |";
+    for (const std::string& h : headers)
+      t += " " + m.label + " " + h + " |";
   return t;
 }
 
@@ -70,8 +72,10 @@ inline std::string method_columns(const std::vector<Method>& methods, const std:
 inline std::string rule(std::size_t left, std::size_t right)
 {
   std::string t = "|";
-  for (std::size_t i = 0; i < left; ++i) t += "---|";
-  for (std::size_t i = 0; i < right; ++i) t += "---:|";
+  for (std::size_t i = 0; i < left; ++i)
+    t += "---|";
+  for (std::size_t i = 0; i < right; ++i)
+    t += "---:|";
   return t + "\n";
 }
 
@@ -80,7 +84,8 @@ inline std::string models_table(const std::vector<std::string>& names, const std
 {
   std::ostringstream t;
   t << "| model | triangles | closed | components |\n|---|---:|---|---:|\n";
-  for (const std::string& name : names) {
+  for (const std::string& name : names)
+  {
     const Model& m = models.at(name);
     t << "| " << name << " | " << num_faces(m.mesh) << " | " << (m.closed ? "yes" : "no") << " | " << m.components
       << " |\n";
@@ -89,36 +94,42 @@ inline std::string models_table(const std::vector<std::string>& names, const std
 }
 
 // Every accuracy row; full adds the estimator column and memory.
-inline std::string accuracy_table(const std::vector<Method>& methods, const std::vector<Accuracy_row>& rows, bool full)
+inline std::string accuracy_table(const std::vector<Method>& methods, const std::vector<Accuracy_row>& rows,
+                                  bool full)
 {
   std::ostringstream t;
-  if (full) {
+  if (full)
+  {
     t << "| case | normals | n | input outward % |"
       << method_columns(methods, {"outward %", "consistent %", "s", "MB"}) << " ours s / MST s | "
       << before_method.label << " outward % | " << before_method.label << " s |\n"
       << rule(2, 5 + 4 * methods.size());
-    for (const auto& r : rows) {
+    for (const auto& r : rows)
+    {
       t << "| " << r.model << " " << r.defect << " | " << r.estimator << " | " << r.n << " | "
         << fixed(100. * r.input_outward, 2) << " |";
       for (const Orientation& o : r.results)
         t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
           << seconds(o) << " | " << megabytes(o) << " |";
       t << " " << time_ratio(r.results[ours_index], r.results[mst_index]) << " | "
-        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | " << (r.before.ok ? seconds(r.before) : "-")
-        << " |\n";
+        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | "
+        << (r.before.ok ? seconds(r.before) : "-") << " |\n";
     }
-  } else {
+  }
+  else
+  {
     t << "| case | n |" << method_columns(methods, {"outward %", "consistent %", "s"}) << " ours s / MST s | "
       << before_method.label << " outward % | " << before_method.label << " s |\n"
       << rule(1, 4 + 3 * methods.size());
-    for (const auto& r : rows) {
+    for (const auto& r : rows)
+    {
       t << "| " << r.model << " " << r.defect << " " << r.estimator << " | " << r.n << " |";
       for (const Orientation& o : r.results)
         t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
           << seconds(o) << " |";
       t << " " << time_ratio(r.results[ours_index], r.results[mst_index]) << " | "
-        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | " << (r.before.ok ? seconds(r.before) : "-")
-        << " |\n";
+        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | "
+        << (r.before.ok ? seconds(r.before) : "-") << " |\n";
     }
   }
   return t.str();
@@ -128,11 +139,14 @@ inline std::string poisson_table(const std::vector<Method>& methods, const std::
 {
   std::ostringstream t;
   t << "| case | n | true normals: rec→mesh | mesh→rec | mean |";
-  for (const Method& m : methods) t << " " << m.label << ": rec→mesh | mesh→rec | mean |";
+  for (const Method& m : methods)
+    t << " " << m.label << ": rec→mesh | mesh→rec | mean |";
   t << "\n" << rule(1, 4 + 3 * methods.size());
-  for (const auto& r : rows) {
+  for (const auto& r : rows)
+  {
     t << "| " << r.name << " | " << r.n << " | " << distances(r.truth) << " |";
-    for (const Distance& d : r.results) t << " " << distances(d) << " |";
+    for (const Distance& d : r.results)
+      t << " " << distances(d) << " |";
     t << "\n";
   }
   return t.str();
@@ -147,30 +161,36 @@ inline std::string summary_table(const std::vector<Method>& methods, const std::
     << before_method.label << " mean outward % | ours s / MST s: mean | worst |\n"
     << rule(2, 4 + 2 * methods.size());
   for (const std::string& d : defects)
-    for (const std::string& e : estimators) {
+    for (const std::string& e : estimators)
+    {
       std::vector<double> sum(methods.size(), 0.), worst(methods.size(), 1.);
       double before_sum = 0., ratio_sum = 0., worst_ratio = 0.;
       std::size_t count = 0, before_count = 0, ratio_count = 0;
       for (const auto& r : rows)
-        if (r.defect == d && r.estimator == e) {
+        if (r.defect == d && r.estimator == e)
+        {
           ++count;
-          for (std::size_t m = 0; m < methods.size(); ++m) {
-            const double share = r.results[m].ok ? r.results[m].outward : 0.;  // failure = 0 %
+          for (std::size_t m = 0; m < methods.size(); ++m)
+          {
+            const double share = r.results[m].ok ? r.results[m].outward : 0.; // failure = 0 %
             sum[m] += share;
             worst[m] = std::min(worst[m], share);
           }
-          if (r.before.error != "not run") {
+          if (r.before.error != "not run")
+          {
             ++before_count;
             before_sum += r.before.ok ? r.before.outward : 0.;
           }
           const Orientation &ours = r.results[ours_index], &mst = r.results[mst_index];
-          if (ours.ok && mst.ok && mst.seconds > 0.) {
+          if (ours.ok && mst.ok && mst.seconds > 0.)
+          {
             ++ratio_count;
             ratio_sum += ours.seconds / mst.seconds;
             worst_ratio = std::max(worst_ratio, ours.seconds / mst.seconds);
           }
         }
-      if (count == 0) continue;
+      if (count == 0)
+        continue;
       t << "| " << d << " | " << e << " | " << count << " |";
       for (std::size_t m = 0; m < methods.size(); ++m)
         t << " " << fixed(100. * sum[m] / count, 2) << " | " << fixed(100. * worst[m], 2) << " |";
@@ -185,7 +205,8 @@ inline std::string summary_table(const std::vector<Method>& methods, const std::
 inline std::string below_mst(const std::vector<Accuracy_row>& rows)
 {
   std::ostringstream t;
-  for (const auto& r : rows) {
+  for (const auto& r : rows)
+  {
     const Orientation &mst = r.results[mst_index], &ours = r.results[ours_index];
     if (mst.ok && (!ours.ok || ours.outward < mst.outward - 0.005))
       t << "- " << r.model << " " << r.defect << " " << r.estimator << ": ours "
@@ -201,11 +222,14 @@ inline std::string slower_than_mst(const std::vector<Accuracy_row>& rows, std::s
 {
   std::ostringstream t;
   std::size_t cases = 0, slower = 0;
-  for (const auto& r : rows) {
+  for (const auto& r : rows)
+  {
     const Orientation &mst = r.results[mst_index], &ours = r.results[ours_index];
-    if (r.n < min_points || !mst.ok) continue;
+    if (r.n < min_points || !mst.ok)
+      continue;
     ++cases;
-    if (!ours.ok || ours.seconds > mst.seconds) {
+    if (!ours.ok || ours.seconds > mst.seconds)
+    {
       ++slower;
       t << "- " << r.model << " " << r.defect << " " << r.estimator << ": " << seconds(ours) << " s, MST "
         << seconds(mst) << " s (" << time_ratio(ours, mst) << "x)\n";
@@ -219,7 +243,8 @@ inline std::string scale_table(const std::vector<Method>& methods, const std::ve
   std::ostringstream t;
   t << "| n | PCA normals s |" << method_columns(methods, {"s", "MB", "outward %"}) << "\n"
     << rule(0, 2 + 3 * methods.size());
-  for (const auto& r : rows) {
+  for (const auto& r : rows)
+  {
     t << "| " << r.n << " | " << fixed(r.estimation_seconds, 2) << " |";
     for (const Orientation& o : r.results)
       t << " " << seconds(o) << " | " << megabytes(o) << " | " << percent(o, o.outward) << " |";
@@ -233,9 +258,11 @@ inline std::string scale_table(const std::vector<Method>& methods, const std::ve
 inline std::string stage_interval(const Orientation& o, const std::string& from, const std::string& to)
 {
   const auto at = [&](const std::string& name, double call_boundary) {
-    if (name.empty()) return call_boundary;
+    if (name.empty())
+      return call_boundary;
     for (const Stage_time& s : o.stages)
-      if (s.name == name) return s.seconds;
+      if (s.name == name)
+        return s.seconds;
     return std::numeric_limits<double>::quiet_NaN();
   };
   const double begin = at(from, 0.), end = at(to, o.seconds);
@@ -245,7 +272,8 @@ inline std::string stage_interval(const Orientation& o, const std::string& from,
 inline std::size_t solved_points(const Orientation& o)
 {
   for (const Stage_time& s : o.stages)
-    if (s.name == "solved") return s.points;
+    if (s.name == "solved")
+      return s.points;
   return 0;
 }
 
@@ -263,10 +291,13 @@ inline std::string stage_table(const std::vector<Scale_row>& rows)
        "carrying signs | writing | total s | µs / point | MST s | MST µs / point | time / MST | memory / MST | "
        "outward % | agreement with all solved % |\n"
     << rule(2, 15);
-  for (const auto& r : rows) {
+  for (const auto& r : rows)
+  {
     const Orientation& mst = r.results[mst_index];
-    for (const Orientation* o : {&r.results[ours_index], r.all_solved.ok ? &r.all_solved : none}) {
-      if (!o) continue;
+    for (const Orientation* o : {&r.results[ours_index], r.all_solved.ok ? &r.all_solved : none})
+    {
+      if (!o)
+        continue;
       const bool ratios = o->ok && mst.ok && mst.seconds > 0. && mst.memory_mb > 0.;
       t << "| " << r.n << " | " << (o == &r.all_solved ? all_solved_method.label : std::string("ours")) << " | "
         << solved_points(*o) << " | " << stage_interval(*o, "", "input") << " | "
@@ -276,7 +307,10 @@ inline std::string stage_table(const std::vector<Scale_row>& rows)
         << " | " << seconds(mst) << " | " << microseconds_per_point(mst, r.n) << " | "
         << (ratios ? fixed(o->seconds / mst.seconds, 2) : "-") << " | "
         << (ratios ? fixed(o->memory_mb / mst.memory_mb, 2) : "-") << " | " << percent(*o, o->outward) << " | "
-        << (o == &r.all_solved ? "" : r.all_solved.ok ? fixed(100. * r.agreement, 2) : "-") << " |\n";
+        << (o == &r.all_solved ? ""
+            : r.all_solved.ok  ? fixed(100. * r.agreement, 2)
+                               : "-")
+        << " |\n";
     }
   }
   return t.str();

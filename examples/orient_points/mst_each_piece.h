@@ -33,18 +33,18 @@ inline std::vector<std::size_t> neighbour_pieces(const std::vector<Entry>& entri
   std::vector<std::size_t> parent(points.size());
   std::iota(parent.begin(), parent.end(), std::size_t(0));
   const auto root = [&parent](std::size_t i) {
-    while(parent[i] != i)
+    while (parent[i] != i)
       i = parent[i] = parent[parent[i]];
     return i;
   };
-  for(std::size_t i = 0; i < points.size(); ++i)
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
     Search::Knn_search search(tree, points[i], k + 1, 0, true, Search::Distance(point_of_index));
-    for(const auto& neighbour : search)
+    for (const auto& neighbour : search)
       parent[root(neighbour.first)] = root(i);
   }
   std::vector<std::size_t> piece(points.size());
-  for(std::size_t i = 0; i < points.size(); ++i)
+  for (std::size_t i = 0; i < points.size(); ++i)
     piece[i] = root(i);
   return piece;
 }
@@ -60,10 +60,10 @@ inline std::size_t mst_orient_each_piece(std::vector<Entry>& entries, unsigned k
   const std::vector<std::size_t> piece = neighbour_pieces(entries, k);
   std::vector<std::vector<Entry>> pieces;
   std::vector<std::size_t> index_of_piece(entries.size(), std::size_t(-1));
-  for(std::size_t i = 0; i < entries.size(); ++i)
+  for (std::size_t i = 0; i < entries.size(); ++i)
   {
     std::size_t& index = index_of_piece[piece[i]];
-    if(index == std::size_t(-1))
+    if (index == std::size_t(-1))
     {
       index = pieces.size();
       pieces.emplace_back();
@@ -73,12 +73,12 @@ inline std::size_t mst_orient_each_piece(std::vector<Entry>& entries, unsigned k
   number_of_pieces = pieces.size();
   std::vector<Entry> oriented, unoriented;
   oriented.reserve(entries.size());
-  for(std::vector<Entry>& rest : pieces)
-    while(!rest.empty())
+  for (std::vector<Entry>& rest : pieces)
+    while (!rest.empty())
     {
       const auto first_unoriented =
         CGAL::mst_orient_normals(rest, k, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
-      if(first_unoriented == rest.begin())
+      if (first_unoriented == rest.begin())
       {
         std::move(rest.begin(), rest.end(), std::back_inserter(unoriented));
         break;

@@ -50,7 +50,8 @@ struct Options
   double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
   std::optional<double> contraction_weight;
-  std::vector<double> confidence_scales = CGAL::Orient_by_contraction_visibility::Defaults::confidence_weight_scales();
+  std::vector<double> confidence_scales =
+    CGAL::Orient_by_contraction_visibility::Defaults::confidence_weight_scales();
   std::size_t solved_points = CGAL::Orient_by_contraction_visibility::Defaults::maximum_number_of_solved_points;
 
   // CGAL::mst_orient_normals()
@@ -75,7 +76,7 @@ inline std::string help_text()
 {
   typedef CGAL::Orient_by_contraction_visibility::Defaults D;
   std::string text =
-R"(Usage: orient_points INPUT -o OUTPUT [options]
+    R"(Usage: orient_points INPUT -o OUTPUT [options]
 
 Orients the normals of the point set INPUT (.xyz, .pwn, .ply, .off, with or
 without normals) by global contraction and visibility voting (or by CGAL's
@@ -187,7 +188,7 @@ overwrites none.
 )";
   auto fill = [&text](const std::string& key, const std::string& value) {
     const std::size_t at = text.find(key);
-    if(at != std::string::npos)
+    if (at != std::string::npos)
       text.replace(at, key.size(), value);
   };
   auto number = [](double v) {
@@ -200,7 +201,7 @@ overwrites none.
   fill("@WH@", number(D::attraction_weight));
   fill("@WL@", "1/(" + number(1. / D::contraction_factor) + "E)");
   std::string scales;
-  for(double a : D::confidence_weight_scales())
+  for (double a : D::confidence_weight_scales())
     scales += (scales.empty() ? "" : ",") + number(a);
   fill("@CS@", scales);
   fill("@SP@", std::to_string(D::maximum_number_of_solved_points));
@@ -213,7 +214,7 @@ inline std::string lower_extension(const std::string& path)
 {
   const std::size_t slash = path.find_last_of("/\\");
   const std::size_t dot = path.find_last_of('.');
-  if(dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
     return std::string();
   std::string e = path.substr(dot + 1);
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -226,7 +227,7 @@ inline double parse_double(const std::string& option, const std::string& text)
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
-  if(text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v))
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(v))
     throw Error(option + " expects a number, not '" + text + "'");
   return v;
 }
@@ -234,15 +235,15 @@ inline double parse_double(const std::string& option, const std::string& text)
 inline std::size_t parse_count(const std::string& option, const std::string& text, std::size_t min,
                                std::size_t max = 1000000)
 {
-  const bool digits = !text.empty() &&
-    std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
-  if(!digits)
+  const bool digits =
+    !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  if (!digits)
     throw Error(option + " expects a whole number, not '" + text + "'");
   errno = 0;
   const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
-  if(errno == ERANGE || v < min || v > max)
-    throw Error(option + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
-                ", not " + text);
+  if (errno == ERANGE || v < min || v > max)
+    throw Error(option + " must be between " + std::to_string(min) + " and " + std::to_string(max) + ", not " +
+                text);
   return std::size_t(v);
 }
 
@@ -250,15 +251,15 @@ inline std::array<double, 3> parse_direction(const std::string& option, const st
 {
   std::array<double, 3> d;
   std::size_t start = 0;
-  for(int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3; ++i)
   {
     const std::size_t comma = text.find(',', start);
-    if((i < 2) == (comma == std::string::npos))
+    if ((i < 2) == (comma == std::string::npos))
       throw Error(option + " expects X,Y,Z, not '" + text + "'");
     d[i] = parse_double(option, text.substr(start, i < 2 ? comma - start : std::string::npos));
     start = comma + 1;
   }
-  if(d[0] == 0. && d[1] == 0. && d[2] == 0.)
+  if (d[0] == 0. && d[1] == 0. && d[2] == 0.)
     throw Error(option + " must not be the zero vector");
   return d;
 }
@@ -279,15 +280,18 @@ inline void check_orienter_limits(const Options& o)
   s.confidence_weight_scales = o.confidence_scales;
   s.maximum_number_of_solved_points = o.solved_points;
   const std::string error = cv::settings_error(s);
-  if(error.empty())
+  if (error.empty())
     return;
   const std::pair<const char*, const char*> option_of_parameter[] = {
-    {"number_of_neighbors", "--neighbors"},         {"number_of_viewcube_viewpoints", "--viewpoints"},
-    {"hpr_radius_exponent", "--hpr-exponent"},      {"attraction_weight", "--attraction-weight"},
-    {"contraction_weight", "--contraction-weight"}, {"confidence_weight_scales", "--confidence-scales"},
+    {"number_of_neighbors", "--neighbors"},
+    {"number_of_viewcube_viewpoints", "--viewpoints"},
+    {"hpr_radius_exponent", "--hpr-exponent"},
+    {"attraction_weight", "--attraction-weight"},
+    {"contraction_weight", "--contraction-weight"},
+    {"confidence_weight_scales", "--confidence-scales"},
     {"maximum_number_of_solved_points", "--solved-points"}};
-  for(const auto& [parameter, option] : option_of_parameter)
-    if(error.rfind(parameter, 0) == 0)
+  for (const auto& [parameter, option] : option_of_parameter)
+    if (error.rfind(parameter, 0) == 0)
       throw Error(std::string(option) + ": the orienter's " + error);
   throw Error(error);
 }
@@ -303,22 +307,22 @@ inline Options parse_options(int argc, char** argv)
   bool given_mesh_options = false;
   std::vector<std::string> positional;
 
-  for(int i = 1; i < argc; ++i)
+  for (int i = 1; i < argc; ++i)
   {
     std::string arg = argv[i];
-    if(arg == "-h" || arg == "--help")
+    if (arg == "-h" || arg == "--help")
     {
       o.help = true;
       return o;
     }
-    if(arg.size() < 2 || arg[0] != '-')
+    if (arg.size() < 2 || arg[0] != '-')
     {
       positional.push_back(arg);
       continue;
     }
-    if(arg == "--")
+    if (arg == "--")
     {
-      for(++i; i < argc; ++i)
+      for (++i; i < argc; ++i)
         positional.push_back(argv[i]);
       break;
     }
@@ -326,140 +330,165 @@ inline Options parse_options(int argc, char** argv)
     std::string name = arg, value;
     bool inline_value = false;
     const std::size_t eq = arg.find('=');
-    if(arg.compare(0, 2, "--") == 0 && eq != std::string::npos)
+    if (arg.compare(0, 2, "--") == 0 && eq != std::string::npos)
     {
       name = arg.substr(0, eq);
       value = arg.substr(eq + 1);
       inline_value = true;
     }
     auto flag = [&]() {
-      if(inline_value)
+      if (inline_value)
         throw Error(name + " takes no value");
     };
     auto next = [&]() -> std::string {
-      if(inline_value)
+      if (inline_value)
         return value;
-      if(i + 1 >= argc)
+      if (i + 1 >= argc)
         throw Error(name + " needs a value");
       return argv[++i];
     };
 
-    if(name == "-o" || name == "--output")
+    if (name == "-o" || name == "--output")
       o.output = next();
-    else if(name == "--normals")
+    else if (name == "--normals")
     {
       const std::string v = next();
-      if(v == "jet") o.normals = Normals::jet;
-      else if(v == "pca") o.normals = Normals::pca;
-      else if(v == "input") o.normals = Normals::input;
-      else throw Error("--normals must be jet, pca or input, not '" + v + "'");
+      if (v == "jet")
+        o.normals = Normals::jet;
+      else if (v == "pca")
+        o.normals = Normals::pca;
+      else if (v == "input")
+        o.normals = Normals::input;
+      else
+        throw Error("--normals must be jet, pca or input, not '" + v + "'");
     }
-    else if(name == "--remove-outliers" || name == "--simplify")
+    else if (name == "--remove-outliers" || name == "--simplify")
     {
       const double f = parse_double(name, next());
-      if(!(f > 0.))
+      if (!(f > 0.))
         throw Error(name + " must be positive (a factor of the average spacing)");
       (name == "--simplify" ? o.simplify_factor : o.outlier_factor) = f;
     }
-    else if(name == "--normal-neighbors")
+    else if (name == "--normal-neighbors")
     {
       o.normal_neighbors = parse_count(name, next(), 1);
       given_normal_neighbors = true;
     }
-    else if(name == "--method")
+    else if (name == "--method")
     {
       const std::string v = next();
-      if(v == "contraction-visibility") o.method = Method::contraction_visibility;
-      else if(v == "mst") o.method = Method::mst;
-      else if(v == "none") o.method = Method::none;
-      else throw Error("--method must be contraction-visibility, mst or none, not '" + v + "'");
+      if (v == "contraction-visibility")
+        o.method = Method::contraction_visibility;
+      else if (v == "mst")
+        o.method = Method::mst;
+      else if (v == "none")
+        o.method = Method::none;
+      else
+        throw Error("--method must be contraction-visibility, mst or none, not '" + v + "'");
     }
-    else if(name == "--neighbors")
+    else if (name == "--neighbors")
     {
       o.neighbors = parse_count(name, next(), 0);
       given_neighbors = true;
     }
-    else if(name == "--viewpoints")
+    else if (name == "--viewpoints")
     {
       const std::string v = next();
       o.viewpoint_count = parse_count(name, v, 0);
       given_viewpoints = true;
     }
-    else if(name == "--viewpoints-file")
+    else if (name == "--viewpoints-file")
       o.viewpoints_file = next();
-    else if(name == "--hpr-exponent")
+    else if (name == "--hpr-exponent")
     {
       o.hpr_exponent = parse_double(name, next());
       given_weights = true;
     }
-    else if(name == "--attraction-weight")
+    else if (name == "--attraction-weight")
     {
       o.attraction_weight = parse_double(name, next());
       given_weights = true;
     }
-    else if(name == "--confidence-scales")
+    else if (name == "--confidence-scales")
     {
       const std::string v = next();
       o.confidence_scales.clear();
       std::size_t start = 0;
-      for(std::size_t comma = v.find(','); ; comma = v.find(',', start))
+      for (std::size_t comma = v.find(',');; comma = v.find(',', start))
       {
         o.confidence_scales.push_back(
           parse_double(name, v.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-        if(comma == std::string::npos)
+        if (comma == std::string::npos)
           break;
         start = comma + 1;
       }
       given_weights = true;
     }
-    else if(name == "--solved-points")
+    else if (name == "--solved-points")
     {
       const std::string v = next();
       o.solved_points = v == "all" ? (std::numeric_limits<std::size_t>::max)()
                                    : parse_count(name, v, 0, (std::numeric_limits<std::size_t>::max)());
       given_solved_points = true;
     }
-    else if(name == "--contraction-weight")
+    else if (name == "--contraction-weight")
     {
       o.contraction_weight = parse_double(name, next());
     }
-    else if(name == "--mst-neighbors")
+    else if (name == "--mst-neighbors")
     {
       o.mst_neighbors = parse_count(name, next(), 2);
       given_mst_neighbors = true;
     }
-    else if(name == "--ascii") { flag(); o.ascii = true; given_ascii = true; }
-    else if(name == "--confidence") { flag(); o.confidence = true; }
-    else if(name == "--drop-unoriented") { flag(); o.drop_unoriented = true; }
-    else if(name == "--quiet" || name == "-q") { flag(); o.quiet = true; }
-    else if(name == "--reconstruct")
+    else if (name == "--ascii")
+    {
+      flag();
+      o.ascii = true;
+      given_ascii = true;
+    }
+    else if (name == "--confidence")
+    {
+      flag();
+      o.confidence = true;
+    }
+    else if (name == "--drop-unoriented")
+    {
+      flag();
+      o.drop_unoriented = true;
+    }
+    else if (name == "--quiet" || name == "-q")
+    {
+      flag();
+      o.quiet = true;
+    }
+    else if (name == "--reconstruct")
       o.reconstruct = next();
-    else if(name == "--mesh-resolution" || name == "--trim")
+    else if (name == "--mesh-resolution" || name == "--trim")
     {
       const double v = parse_double(name, next());
-      if(name == "--trim" ? !(v >= 0.) : !(v > 0.))
+      if (name == "--trim" ? !(v >= 0.) : !(v > 0.))
         throw Error(name + (name == "--trim" ? " must not be negative" : " must be positive"));
       (name == "--trim" ? o.trim : o.mesh_resolution) = v;
       given_mesh_options = true;
     }
-    else if(name == "--render")
+    else if (name == "--render")
       o.render = next();
-    else if(name == "--size")
+    else if (name == "--size")
     {
       const std::string v = next();
       const std::size_t x = v.find_first_of("xX");
-      if(x == std::string::npos)
+      if (x == std::string::npos)
         throw Error("--size expects WxH, not '" + v + "'");
       o.width = int(parse_count("--size", v.substr(0, x), 1, 16384));
       o.height = int(parse_count("--size", v.substr(x + 1), 1, 16384));
       given_size = true;
     }
-    else if(name == "--view")
+    else if (name == "--view")
     {
       o.view = parse_direction(name, next());
       given_view = true;
     }
-    else if(name == "--up")
+    else if (name == "--up")
     {
       o.up = parse_direction(name, next());
       given_up = true;
@@ -468,60 +497,60 @@ inline Options parse_options(int argc, char** argv)
       throw Error("unknown option '" + arg + "' (see --help)");
   }
 
-  if(positional.empty())
+  if (positional.empty())
     throw Error("missing INPUT (usage: orient_points INPUT -o OUTPUT [options], see --help)");
-  if(positional.size() > 1)
+  if (positional.size() > 1)
     throw Error("one INPUT expected, got '" + positional[0] + "' and '" + positional[1] + "'");
   o.input = positional[0];
-  if(o.output.empty())
+  if (o.output.empty())
     throw Error("missing -o OUTPUT (.ply, .xyz or .pwn)");
 
   const std::string out_ext = lower_extension(o.output);
-  if(out_ext != "ply" && out_ext != "xyz" && out_ext != "pwn")
+  if (out_ext != "ply" && out_ext != "xyz" && out_ext != "pwn")
     throw Error("OUTPUT '" + o.output + "' must end in .ply, .xyz or .pwn");
-  if(o.confidence && out_ext != "ply")
+  if (o.confidence && out_ext != "ply")
     throw Error("--confidence needs a .ply OUTPUT");
-  if(given_ascii && out_ext != "ply" && lower_extension(o.reconstruct) != "ply")
+  if (given_ascii && out_ext != "ply" && lower_extension(o.reconstruct) != "ply")
     throw Error("--ascii applies to .ply files only");
 
-  if(o.reconstruct.empty() && given_mesh_options)
+  if (o.reconstruct.empty() && given_mesh_options)
     throw Error("--mesh-resolution and --trim need --reconstruct");
-  if(!o.reconstruct.empty())
+  if (!o.reconstruct.empty())
   {
     const std::string e = lower_extension(o.reconstruct);
-    if(e != "off" && e != "ply" && e != "obj")
+    if (e != "off" && e != "ply" && e != "obj")
       throw Error("MESH '" + o.reconstruct + "' must end in .off, .ply or .obj");
   }
-  if(!o.render.empty())
+  if (!o.render.empty())
   {
-    if(lower_extension(o.render) != "png")
+    if (lower_extension(o.render) != "png")
       throw Error("PICTURE '" + o.render + "' must end in .png");
-    if(std::size_t(o.width) * std::size_t(o.height) > 64u * 1024u * 1024u)
+    if (std::size_t(o.width) * std::size_t(o.height) > 64u * 1024u * 1024u)
       throw Error("--size is too large (at most 64 megapixels)");
   }
-  else if(given_size || given_view || given_up)
+  else if (given_size || given_view || given_up)
     throw Error("--size, --view and --up need --render");
 
-  if(o.normals == Normals::input && given_normal_neighbors)
+  if (o.normals == Normals::input && given_normal_neighbors)
     throw Error("--normal-neighbors does not apply to --normals input");
-  if(o.normals == Normals::jet && o.normal_neighbors < 6)
+  if (o.normals == Normals::jet && o.normal_neighbors < 6)
     throw Error("--normal-neighbors must be at least 6 for jet fitting (a quadric has 6 coefficients)");
-  if(o.normals == Normals::pca && o.normal_neighbors < 3)
+  if (o.normals == Normals::pca && o.normal_neighbors < 3)
     throw Error("--normal-neighbors must be at least 3 for PCA (a plane needs 3 points)");
 
-  if(given_viewpoints && !o.viewpoints_file.empty())
+  if (given_viewpoints && !o.viewpoints_file.empty())
     throw Error("give either --viewpoints or --viewpoints-file, not both");
-  const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() ||
-                          given_weights || o.contraction_weight || given_solved_points;
-  if(o.method != Method::contraction_visibility)
+  const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() || given_weights ||
+                          o.contraction_weight || given_solved_points;
+  if (o.method != Method::contraction_visibility)
   {
-    if(cv_options)
+    if (cv_options)
       throw Error("--neighbors, --viewpoints(-file), --hpr-exponent, --solved-points and the weights apply to "
                   "--method contraction-visibility only");
-    if(o.confidence)
+    if (o.confidence)
       throw Error("--confidence needs --method contraction-visibility (the votes come from it)");
   }
-  if(o.method != Method::mst && given_mst_neighbors)
+  if (o.method != Method::mst && given_mst_neighbors)
     throw Error("--mst-neighbors applies to --method mst only");
   check_orienter_limits(o);
   return o;

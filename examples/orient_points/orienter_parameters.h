@@ -49,12 +49,12 @@ void with_orienter_parameters(const Options& o, const std::vector<Point>& scanne
                     .maximum_number_of_solved_points(o.solved_points)
                     .callback(callback);
   const auto with_scanners = [&](const auto& chain) {
-    if(scanners.empty())
+    if (scanners.empty())
       f(chain);
     else
       f(chain.viewpoints(scanners));
   };
-  if(o.contraction_weight)
+  if (o.contraction_weight)
     with_scanners(np.contraction_weight(*o.contraction_weight));
   else
     with_scanners(np);

@@ -52,10 +52,7 @@ inline std::string format_seconds(double s)
 struct Stopwatch
 {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double seconds() const
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
 };
 
 /// Summary lines on stderr, one per stage as it ends (none with --quiet), and
@@ -66,7 +63,7 @@ struct Log
   bool quiet;
   void stage(const std::string& name, double seconds, const std::string& text)
   {
-    if(quiet)
+    if (quiet)
       return;
     std::string padded = name;
     padded.resize(std::max<std::size_t>(padded.size(), 11), ' ');
@@ -74,13 +71,12 @@ struct Log
   }
   void note(const std::string& text)
   {
-    if(!quiet)
+    if (!quiet)
       err << "note: " << text << std::endl;
   }
   /// A note that --quiet keeps: data the user would otherwise not know about.
   void warning(const std::string& text) { err << "note: " << text << std::endl; }
 };
-
 
 class Progress_bar
 {
@@ -102,15 +98,15 @@ public:
   void start_untold(const std::string& label)
   {
     start(label);
-    if(!enabled_)
+    if (!enabled_)
       return;
     stop_ = false;
     ticker_ = std::thread([this] {
       std::unique_lock<std::mutex> lock(mutex_);
-      while(!ticked_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; }))
+      while (!ticked_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; }))
       {
         const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-        if(elapsed < 0.5)
+        if (elapsed < 0.5)
           continue;
         shown_ = true;
         char line[128];
@@ -122,12 +118,12 @@ public:
 
   void update(double fraction)
   {
-    if(!enabled_)
+    if (!enabled_)
       return;
     std::lock_guard<std::mutex> lock(mutex_);
     const Clock::time_point now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if(elapsed < 0.5 || (shown_ && std::chrono::duration<double>(now - last_).count() < 0.1))
+    if (elapsed < 0.5 || (shown_ && std::chrono::duration<double>(now - last_).count() < 0.1))
       return;
     last_ = now;
     shown_ = true;
@@ -135,14 +131,14 @@ public:
     const int width = 30, filled = int(fraction * width + 0.5);
     char line[128];
     std::snprintf(line, sizeof(line), "\r%-11s [%s%s] %3d %%  %.1f s ", label_.c_str(),
-                  std::string(std::size_t(filled), '#').c_str(), std::string(std::size_t(width - filled), '.').c_str(),
-                  int(fraction * 100 + 0.5), elapsed);
+                  std::string(std::size_t(filled), '#').c_str(),
+                  std::string(std::size_t(width - filled), '.').c_str(), int(fraction * 100 + 0.5), elapsed);
     os_ << line << std::flush;
   }
 
   void finish()
   {
-    if(ticker_.joinable())
+    if (ticker_.joinable())
     {
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -152,7 +148,7 @@ public:
       ticker_.join();
     }
     std::lock_guard<std::mutex> lock(mutex_);
-    if(shown_)
+    if (shown_)
       os_ << "\r" << std::string(64, ' ') << "\r" << std::flush;
     shown_ = false;
   }

@@ -44,7 +44,7 @@ inline std::vector<Point> positions(const std::vector<Entry>& entries)
 {
   std::vector<Point> points;
   points.reserve(entries.size());
-  for(const Entry& e : entries)
+  for (const Entry& e : entries)
     points.push_back(std::get<0>(e));
   return points;
 }
@@ -72,10 +72,10 @@ inline bool finite(const Point& p) { return std::isfinite(p.x()) && std::isfinit
 
 inline std::string one_line(std::string s)
 {
-  for(char& c : s)
-    if(c == '\n' || c == '\r')
+  for (char& c : s)
+    if (c == '\n' || c == '\r')
       c = ' ';
-  while(!s.empty() && s.back() == ' ')
+  while (!s.empty() && s.back() == ' ')
     s.pop_back();
   return s;
 }
@@ -84,8 +84,8 @@ inline std::string first_line(const std::string& s)
 {
   std::istringstream is(s);
   std::string line;
-  while(std::getline(is, line))
-    if(!one_line(line).empty())
+  while (std::getline(is, line))
+    if (!one_line(line).empty())
       return one_line(line);
   return std::string();
 }
@@ -94,15 +94,15 @@ inline std::string first_line(const std::string& s)
 /// otherwise (exact predicates).
 inline int affine_dimension(const std::vector<Point>& points)
 {
-  if(points.empty())
+  if (points.empty())
     return -1;
   const Point& p0 = points[0];
   auto i1 = std::find_if(points.begin(), points.end(), [&](const Point& p) { return p != p0; });
-  if(i1 == points.end())
+  if (i1 == points.end())
     return 0;
   const Point& p1 = *i1;
   auto i2 = std::find_if(points.begin(), points.end(), [&](const Point& p) { return !CGAL::collinear(p0, p1, p); });
-  if(i2 == points.end())
+  if (i2 == points.end())
     return 1;
   const Point& p2 = *i2;
   auto i3 = std::find_if(points.begin(), points.end(),
@@ -115,9 +115,9 @@ inline int affine_dimension(const std::vector<Point>& points)
 /// as CGAL's reader does).
 struct Xyz_columns
 {
-  std::size_t count = 3;   // numbers on the shortest line; 3 when none was found
-  bool mixed = false;      // lines with different counts
-  bool colours = false;    // columns 4-6 integers in 0-255 and not all unit triples
+  std::size_t count = 3; // numbers on the shortest line; 3 when none was found
+  bool mixed = false;    // lines with different counts
+  bool colours = false;  // columns 4-6 integers in 0-255 and not all unit triples
 };
 
 /// The numbers at the start of `line` (up to the first word that is none).
@@ -125,11 +125,11 @@ inline std::vector<double> leading_numbers(const std::string& line)
 {
   std::vector<double> numbers;
   const char* at = line.c_str();
-  for(;;)
+  for (;;)
   {
     char* end = nullptr;
     const double v = std::strtod(at, &end);
-    if(end == at)
+    if (end == at)
       break;
     numbers.push_back(v);
     at = end;
@@ -150,24 +150,24 @@ inline Xyz_columns xyz_columns(const std::string& path)
   std::size_t lines = 0, smallest = 0, largest = 0;
   bool all_integer_triples = true, any_long_triple = false;
   std::string line;
-  for(std::size_t number = 1; lines < 1000 && std::getline(is, line); ++number)
+  for (std::size_t number = 1; lines < 1000 && std::getline(is, line); ++number)
   {
-    if(skipped_xyz_line(line))
+    if (skipped_xyz_line(line))
       continue;
     const std::vector<double> v = leading_numbers(line);
-    if(v.size() < 3) // a point count on the first line, or an error CGAL's reader reports
+    if (v.size() < 3) // a point count on the first line, or an error CGAL's reader reports
       continue;
     ++lines;
     smallest = lines == 1 ? v.size() : std::min(smallest, v.size());
     largest = std::max(largest, v.size());
-    if(v.size() >= 6)
+    if (v.size() >= 6)
     {
-      for(int i = 3; i < 6; ++i)
+      for (int i = 3; i < 6; ++i)
         all_integer_triples = all_integer_triples && v[i] >= 0. && v[i] <= 255. && v[i] == std::floor(v[i]);
       any_long_triple = any_long_triple || v[3] * v[3] + v[4] * v[4] + v[5] * v[5] > 1.5 * 1.5;
     }
   }
-  if(lines == 0)
+  if (lines == 0)
     return columns;
   columns.count = smallest;
   columns.mixed = smallest != largest;
@@ -185,41 +185,41 @@ inline Xyz_columns xyz_columns(const std::string& path)
 inline void read_xyz_columns(const std::string& path, const Xyz_columns& columns, Point_set& points)
 {
   const bool normals = !columns.colours && columns.count >= 6;
-  if(normals)
+  if (normals)
     points.add_normal_map();
   std::vector<Point_set::Property_map<double>> extra;
   Point_set::Property_map<unsigned char> rgb[3];
-  for(std::size_t c = normals ? 6 : 3; c < columns.count; ++c)
-    if(columns.colours && c < 6)
+  for (std::size_t c = normals ? 6 : 3; c < columns.count; ++c)
+    if (columns.colours && c < 6)
       rgb[c - 3] = points.add_property_map<unsigned char>(c == 3 ? "red" : c == 4 ? "green" : "blue", 0).first;
     else
       extra.push_back(points.add_property_map<double>("column_" + std::to_string(c + 1), 0.).first);
   std::ifstream is(path);
   std::string line;
   bool first_data_line = true;
-  for(std::size_t number = 1; std::getline(is, line); ++number)
+  for (std::size_t number = 1; std::getline(is, line); ++number)
   {
-    if(skipped_xyz_line(line))
+    if (skipped_xyz_line(line))
       continue;
     const std::vector<double> v = leading_numbers(line);
-    if(first_data_line && !v.empty() && v.size() < 3) // a point count, as CGAL's reader allows
+    if (first_data_line && !v.empty() && v.size() < 3) // a point count, as CGAL's reader allows
     {
       first_data_line = false;
       continue;
     }
     first_data_line = false;
-    if(v.size() < columns.count)
+    if (v.size() < columns.count)
       throw Error("cannot read INPUT '" + path + "': not a valid " + lower_extension(path) + " point file (line " +
                   std::to_string(number) + ": " + std::to_string(v.size()) + " numbers, expected " +
                   std::to_string(columns.count) + ")");
     const Point_set::Index index = *points.insert(Point(v[0], v[1], v[2]));
-    if(normals)
+    if (normals)
       points.normal(index) = Vector(v[3], v[4], v[5]);
     std::size_t next_extra = 0;
-    for(std::size_t c = normals ? 6 : 3; c < columns.count; ++c)
-      if(columns.colours && c < 6)
+    for (std::size_t c = normals ? 6 : 3; c < columns.count; ++c)
+      if (columns.colours && c < 6)
       {
-        if(!(v[c] >= 0. && v[c] <= 255. && v[c] == std::floor(v[c])))
+        if (!(v[c] >= 0. && v[c] <= 255. && v[c] == std::floor(v[c])))
           throw Error("cannot read INPUT '" + path + "': line " + std::to_string(number) + ", column " +
                       std::to_string(c + 1) + ": not a colour (an integer 0-255) as on the lines before");
         rgb[c - 3][index] = (unsigned char)(v[c]);
@@ -236,15 +236,15 @@ inline void read_xyz_columns(const std::string& path, const Xyz_columns& columns
 inline void check_input_file(const std::string& path)
 {
   struct stat st;
-  if(::stat(path.c_str(), &st) != 0)
+  if (::stat(path.c_str(), &st) != 0)
     throw Error("cannot read INPUT '" + path + "': " + std::strerror(errno));
-  if(S_ISDIR(st.st_mode))
+  if (S_ISDIR(st.st_mode))
     throw Error("cannot read INPUT '" + path + "': it is a folder");
   std::ifstream is(path, std::ios::binary);
-  if(!is)
+  if (!is)
     throw Error("cannot read INPUT '" + path + "': " + std::strerror(errno));
   const std::string e = internal::lower_extension(path);
-  if(e != "xyz" && e != "pwn" && e != "ply" && e != "off")
+  if (e != "xyz" && e != "pwn" && e != "ply" && e != "off")
     throw Error("INPUT '" + path + "' must end in .xyz, .pwn, .ply or .off");
 }
 
@@ -265,33 +265,34 @@ inline void check_ply_header(const std::string& path)
     throw Error("cannot read INPUT '" + path + "': not a valid ply point file (line " + std::to_string(number) +
                 ": " + why + ")");
   };
-  for(std::size_t number = 1; std::getline(is, line); ++number)
+  for (std::size_t number = 1; std::getline(is, line); ++number)
   {
-    if(number <= 2) // "ply" and the format line
+    if (number <= 2) // "ply" and the format line
       continue;
     std::istringstream words(line);
     std::string keyword, type, name;
     words >> keyword;
-    if(keyword == "end_header")
+    if (keyword == "end_header")
       return;
-    if(keyword == "element")
+    if (keyword == "element")
       element_seen = true;
-    if(keyword != "property")
+    if (keyword != "property")
       continue;
-    if(!element_seen)
+    if (!element_seen)
       reject(number, "a property before any element");
     words >> type;
-    if(type == "list")
+    if (type == "list")
     {
       std::string count_type, item_type;
       words >> count_type >> item_type;
     }
     words >> name;
-    if(name != "x" && name != "y" && name != "z" && name != "nx" && name != "ny" && name != "nz")
+    if (name != "x" && name != "y" && name != "z" && name != "nx" && name != "ny" && name != "nz")
       continue;
-    const std::string real = type == "float" || type == "float32" ? "float"
-                             : type == "double" || type == "float64" ? "double" : "";
-    if(real.empty() || (!coordinate_type.empty() && real != coordinate_type))
+    const std::string real = type == "float" || type == "float32"    ? "float"
+                             : type == "double" || type == "float64" ? "double"
+                                                                     : "";
+    if (real.empty() || (!coordinate_type.empty() && real != coordinate_type))
       reject(number, "x, y, z, nx, ny, nz must all be float or all double");
     coordinate_type = real;
   }
@@ -301,27 +302,27 @@ inline void check_ply_header(const std::string& path)
 inline std::vector<Point> read_viewpoints(const std::string& path)
 {
   struct stat st;
-  if(::stat(path.c_str(), &st) != 0 || S_ISDIR(st.st_mode))
-    throw Error("cannot read --viewpoints-file '" + path + "': " +
-                    (S_ISDIR(st.st_mode) ? std::string("it is a folder") : std::string(std::strerror(errno))));
+  if (::stat(path.c_str(), &st) != 0 || S_ISDIR(st.st_mode))
+    throw Error("cannot read --viewpoints-file '" + path +
+                "': " + (S_ISDIR(st.st_mode) ? std::string("it is a folder") : std::string(std::strerror(errno))));
   std::ifstream is(path);
-  if(!is)
+  if (!is)
     throw Error("cannot read --viewpoints-file '" + path + "': " + std::strerror(errno));
   std::vector<Point> v;
   std::string line;
-  for(std::size_t number = 1; std::getline(is, line); ++number)
+  for (std::size_t number = 1; std::getline(is, line); ++number)
   {
     const std::size_t first = line.find_first_not_of(" \t\r");
-    if(first == std::string::npos || line[first] == '#')
+    if (first == std::string::npos || line[first] == '#')
       continue;
     std::istringstream ls(line);
     double x, y, z;
-    if(!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    if (!(ls >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       throw Error("--viewpoints-file '" + path + "', line " + std::to_string(number) +
-                      ": expected \"x y z\", got '" + internal::one_line(line) + "'");
+                  ": expected \"x y z\", got '" + internal::one_line(line) + "'");
     v.emplace_back(x, y, z);
   }
-  if(v.empty())
+  if (v.empty())
     throw Error("--viewpoints-file '" + path + "' holds no viewpoint");
   return v;
 }
@@ -334,22 +335,23 @@ inline std::vector<Point> read_viewpoints(const std::string& path)
 inline Input_points read_input(const std::string& path, std::ostringstream& chatter)
 {
   const std::string extension = internal::lower_extension(path);
-  if(extension == "ply")
+  if (extension == "ply")
     check_ply_header(path);
   Input_points input;
   Point_set& file_points = input.file_points;
   const internal::Xyz_columns columns =
     extension == "xyz" || extension == "pwn" ? internal::xyz_columns(path) : internal::Xyz_columns();
-  if(!columns.mixed && (columns.colours || columns.count == 4 || columns.count == 5 || columns.count > 6))
+  if (!columns.mixed && (columns.colours || columns.count == 4 || columns.count == 5 || columns.count > 6))
   {
     internal::read_xyz_columns(path, columns, file_points);
     const std::size_t first_extra = columns.colours || columns.count > 6 ? 6 : 3;
     std::string extra;
-    for(std::size_t c = first_extra; c < columns.count; ++c)
+    for (std::size_t c = first_extra; c < columns.count; ++c)
       extra += (extra.empty() ? "" : ", ") + ("column_" + std::to_string(c + 1));
-    if(columns.colours)
+    if (columns.colours)
       input.columns_note = "columns 4-6 are colours (integers 0-255), not normals: a PLY OUTPUT keeps them as red, "
-                           "green, blue" + (extra.empty() ? std::string() : ", and " + extra);
+                           "green, blue" +
+                           (extra.empty() ? std::string() : ", and " + extra);
     else
       input.columns_note = std::to_string(columns.count) + " columns: x y z" +
                            (columns.count > 6 ? ", normals and " + extra : " and " + extra + ", not normals") +
@@ -358,33 +360,33 @@ inline Input_points read_input(const std::string& path, std::ostringstream& chat
   else
   {
     chatter.str("");
-    if(!CGAL::IO::read_point_set(path, file_points))
+    if (!CGAL::IO::read_point_set(path, file_points))
     {
       const std::string why = internal::first_line(chatter.str());
       throw Error("cannot read INPUT '" + path + "': not a valid " + extension + " point file" +
                   (why.empty() ? "" : " (" + why + ")"));
     }
   }
-  if(file_points.size() == 0)
+  if (file_points.size() == 0)
     throw Error("INPUT '" + path + "' holds no point");
   input.size = file_points.size();
   input.has_normals = file_points.has_normal_map();
   input.finite.reserve(input.size);
   std::size_t index = 0;
-  for(auto it = file_points.begin(); it != file_points.end(); ++it, ++index)
+  for (auto it = file_points.begin(); it != file_points.end(); ++it, ++index)
   {
     const Point& p = file_points.point(*it);
-    if(internal::finite(p))
+    if (internal::finite(p))
       input.finite.emplace_back(p, input.has_normals ? file_points.normal(*it) : CGAL::NULL_VECTOR, index, 0);
     else
       input.non_finite.emplace_back(p, CGAL::NULL_VECTOR, index, 0);
   }
   std::vector<Point> finite_points;
   finite_points.reserve(input.finite.size());
-  for(const Entry& e : input.finite)
+  for (const Entry& e : input.finite)
     finite_points.push_back(std::get<0>(e));
   const int dimension = internal::affine_dimension(finite_points);
-  if(dimension == 0 || dimension == 1)
+  if (dimension == 0 || dimension == 1)
     throw Error("the points of INPUT '" + path + "' are " +
                 (dimension == 0 ? std::string("all equal") : std::string("on a line")) +
                 ": they span no surface to orient");

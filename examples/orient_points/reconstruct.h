@@ -30,10 +30,10 @@ namespace orient_points {
 /// (CGAL's Poisson solver crashes on a flat point set).
 inline void check_reconstructible(const std::vector<Point>& points, const std::string& which)
 {
-  if(points.size() < 10)
+  if (points.size() < 10)
     throw Error("Poisson reconstruction needs at least 10 points, " + which + " has " +
-                    std::to_string(points.size()));
-  if(internal::affine_dimension(points) < 3)
+                std::to_string(points.size()));
+  if (internal::affine_dimension(points) < 3)
     throw Error(which + " is coplanar: Poisson reconstruction needs points around a volume");
 }
 
@@ -44,7 +44,7 @@ inline void check_reconstructible(const std::vector<Point>& points, const std::s
 /// here the reconstruction fails instead.
 template <typename PointRange, typename PointMap, typename NormalMap>
 inline bool poisson_reconstruction(const PointRange& points, PointMap point_map, NormalMap normal_map,
-                            CGAL::Surface_mesh<Point>& mesh, double spacing, double sm_distance)
+                                   CGAL::Surface_mesh<Point>& mesh, double spacing, double sm_distance)
 {
   typedef CGAL::Poisson_reconstruction_function<Kernel> Function;
   typedef CGAL::Surface_mesher::Surface_mesh_default_triangulation_3_generator<Kernel>::Type Triangulation;
@@ -53,7 +53,7 @@ inline bool poisson_reconstruction(const PointRange& points, PointMap point_map,
   const double sm_angle = 20., sm_radius = 30.; // CGAL's defaults
 
   Function function(points.begin(), points.end(), point_map, normal_map);
-  if(!function.compute_implicit_function())
+  if (!function.compute_implicit_function())
     return false;
   const Point inner_point = function.get_inner_point();
   const Kernel::Sphere_3 bounding_sphere = function.bounding_sphere();
@@ -67,7 +67,7 @@ inline bool poisson_reconstruction(const PointRange& points, PointMap point_map,
   Triangulation triangulation;
   C2t3 c2t3(triangulation);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_with_boundary_tag());
-  if(triangulation.number_of_vertices() == 0 || c2t3.number_of_facets() == 0)
+  if (triangulation.number_of_vertices() == 0 || c2t3.number_of_facets() == 0)
     return false;
   CGAL::facets_in_complex_2_to_triangle_mesh(c2t3, mesh);
   return true;
@@ -80,7 +80,7 @@ inline bool poisson_reconstruction(const PointRange& points, PointMap point_map,
 /// duplicated). Returns the number of faces removed and, in
 /// `mean_distance`, the mean distance of the kept mesh's vertices to the points.
 inline std::size_t trim_far_faces(CGAL::Surface_mesh<Point>& mesh, const std::vector<Point>& points, double reach,
-                           double& mean_distance)
+                                  double& mean_distance)
 {
   typedef CGAL::Search_traits_3<Kernel> Traits;
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
@@ -93,18 +93,18 @@ inline std::size_t trim_far_faces(CGAL::Surface_mesh<Point>& mesh, const std::ve
   std::vector<Point> soup_points(mesh.points().begin(), mesh.points().end());
   std::vector<std::vector<std::size_t>> soup_faces;
   std::size_t removed = 0;
-  for(const auto f : mesh.faces())
+  for (const auto f : mesh.faces())
   {
     std::vector<std::size_t> face;
-    for(const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       face.push_back(std::size_t(v));
-    if(reach > 0. && nearest_distance(CGAL::centroid(soup_points[face[0]], soup_points[face[1]],
-                                                      soup_points[face[2]])) > reach)
+    if (reach > 0. &&
+        nearest_distance(CGAL::centroid(soup_points[face[0]], soup_points[face[1]], soup_points[face[2]])) > reach)
       ++removed;
     else
       soup_faces.push_back(std::move(face));
   }
-  if(removed > 0)
+  if (removed > 0)
   {
     mesh.clear();
     CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(soup_points, soup_faces);
@@ -112,7 +112,7 @@ inline std::size_t trim_far_faces(CGAL::Surface_mesh<Point>& mesh, const std::ve
     CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup_points, soup_faces, mesh);
   }
   double sum = 0.;
-  for(const auto v : mesh.vertices())
+  for (const auto v : mesh.vertices())
     sum += nearest_distance(mesh.point(v));
   mean_distance = mesh.number_of_vertices() > 0 ? sum / double(mesh.number_of_vertices()) : 0.;
   return removed;
@@ -123,15 +123,15 @@ inline void write_mesh(const std::string& path, const std::string& extension, co
 {
   std::ofstream os(path, std::ios::binary);
   bool ok = bool(os);
-  if(ok)
+  if (ok)
   {
-    if(extension == "off")
+    if (extension == "off")
       ok = CGAL::IO::write_OFF(os, mesh, CGAL::parameters::stream_precision(17));
-    else if(extension == "obj")
+    else if (extension == "obj")
       ok = CGAL::IO::write_OBJ(os, mesh, CGAL::parameters::stream_precision(17));
     else
     {
-      if(ascii)
+      if (ascii)
         CGAL::IO::set_ascii_mode(os);
       else
         CGAL::IO::set_binary_mode(os);
@@ -140,7 +140,7 @@ inline void write_mesh(const std::string& path, const std::string& extension, co
     os.close();
     ok = ok && bool(os);
   }
-  if(!ok)
+  if (!ok)
     throw Error("cannot write MESH: " + std::string(std::strerror(errno)));
 }
 

@@ -72,7 +72,7 @@ inline Vec3 automatic_view(const std::vector<Vec3>& points, const Vec3& centre, 
   a = normalized(minus(a, scaled(up, dot(a, up))));
   const Vec3 b = cross(up, a);
   double saa = 0., sab = 0., sbb = 0.;
-  for(const Vec3& p : points)
+  for (const Vec3& p : points)
   {
     const Vec3 q = minus(p, centre);
     const double x = dot(q, a), y = dot(q, b);
@@ -85,12 +85,12 @@ inline Vec3 automatic_view(const std::vector<Vec3>& points, const Vec3& centre, 
   const double root = std::sqrt(std::max(0., 0.25 * (saa - sbb) * (saa - sbb) + sab * sab));
   const double lambda = half_trace - root;
   double x = sab, y = lambda - saa;
-  if(std::abs(x) + std::abs(y) < 1e-12 * (std::abs(saa) + std::abs(sbb) + 1e-300))
+  if (std::abs(x) + std::abs(y) < 1e-12 * (std::abs(saa) + std::abs(sbb) + 1e-300))
   {
     x = lambda - sbb;
     y = sab;
   }
-  if(std::abs(x) + std::abs(y) == 0.)
+  if (std::abs(x) + std::abs(y) == 0.)
   {
     x = 0.;
     y = 1.;
@@ -98,10 +98,10 @@ inline Vec3 automatic_view(const std::vector<Vec3>& points, const Vec3& centre, 
   Vec3 w = normalized(plus(scaled(a, x), scaled(b, y)));
   // Deterministic side: the largest component positive.
   std::size_t largest = 0;
-  for(std::size_t i = 1; i < 3; ++i)
-    if(std::abs(w[i]) > std::abs(w[largest]))
+  for (std::size_t i = 1; i < 3; ++i)
+    if (std::abs(w[i]) > std::abs(w[largest]))
       largest = i;
-  if(w[largest] < 0.)
+  if (w[largest] < 0.)
     w = scaled(w, -1.);
   const double azimuth = 30. * M_PI / 180., elevation = 20. * M_PI / 180.;
   const Vec3 side = cross(up, w);
@@ -126,7 +126,7 @@ inline void write_png(const std::string& path, int width, int height, const std:
   image.width = png_uint_32(width);
   image.height = png_uint_32(height);
   image.format = PNG_FORMAT_RGB;
-  if(!png_image_write_to_file(&image, path.c_str(), 0, rgb.data(), 0, nullptr))
+  if (!png_image_write_to_file(&image, path.c_str(), 0, rgb.data(), 0, nullptr))
   {
     const std::string message = image.message;
     png_image_free(&image);
@@ -145,17 +145,17 @@ inline std::vector<double> splat_radii(const std::vector<Vec3>& points)
   typedef CGAL::Orthogonal_k_neighbor_search<Traits> Search;
   std::vector<Traits::Point_d> cgal_points;
   cgal_points.reserve(points.size());
-  for(const Vec3& p : points)
+  for (const Vec3& p : points)
     cgal_points.emplace_back(p[0], p[1], p[2]);
   Search::Tree tree(cgal_points.begin(), cgal_points.end());
   tree.build();
   std::vector<double> radii(points.size(), 0.);
   const unsigned k = 7; // the point itself and 6 neighbours
-  for(std::size_t i = 0; i < cgal_points.size(); ++i)
+  for (std::size_t i = 0; i < cgal_points.size(); ++i)
   {
     Search search(tree, cgal_points[i], k);
     double farthest = 0.;
-    for(const auto& neighbour : search)
+    for (const auto& neighbour : search)
       farthest = std::max(farthest, neighbour.second);
     radii[i] = 0.8 * std::sqrt(farthest);
   }
@@ -174,11 +174,11 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
   const int W = settings.width * ss, H = settings.height * ss;
 
   // Camera frame: e towards the eye, r to the right, t upwards on the screen.
-  Vec3 lo{{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-           std::numeric_limits<double>::max()}};
+  Vec3 lo{
+    {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max()}};
   Vec3 hi = scaled(lo, -1.);
-  for(const Vec3& p : points)
-    for(int i = 0; i < 3; ++i)
+  for (const Vec3& p : points)
+    for (int i = 0; i < 3; ++i)
     {
       lo[i] = std::min(lo[i], p[i]);
       hi[i] = std::max(hi[i], p[i]);
@@ -186,7 +186,7 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
   const Vec3 centre = points.empty() ? Vec3{{0., 0., 0.}} : scaled(plus(lo, hi), 0.5);
   Vec3 up = normalized(settings.up ? *settings.up : guessed_up(lo, hi));
   const Vec3 e = settings.view ? normalized(*settings.view) : automatic_view(points, centre, up);
-  if(std::abs(dot(e, up)) > 0.99) // looking along `up`: another up
+  if (std::abs(dot(e, up)) > 0.99) // looking along `up`: another up
     up = std::abs(e[2]) < 0.9 ? Vec3{{0., 0., 1.}} : Vec3{{1., 0., 0.}};
   const Vec3 r = normalized(cross(up, e));
   const Vec3 t = cross(e, r);
@@ -196,7 +196,7 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
 
   // Screen scale: the projected points fill 90 % of the picture.
   double umin = std::numeric_limits<double>::max(), umax = -umin, vmin = umin, vmax = -umin;
-  for(const Vec3& p : points)
+  for (const Vec3& p : points)
   {
     const Vec3 q = minus(p, centre);
     umin = std::min(umin, dot(q, r));
@@ -204,15 +204,14 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
     vmin = std::min(vmin, dot(q, t));
     vmax = std::max(vmax, dot(q, t));
   }
-  if(points.empty())
+  if (points.empty())
     umin = umax = vmin = vmax = 0.;
   double largest_radius = 0.;
-  for(double r : radii)
+  for (double r : radii)
     largest_radius = std::max(largest_radius, r);
   const double du = umax - umin + 2 * largest_radius, dv = vmax - vmin + 2 * largest_radius;
-  const double scale = (du > 0. || dv > 0.)
-                         ? std::min(du > 0. ? 0.9 * W / du : 1e300, dv > 0. ? 0.9 * H / dv : 1e300)
-                         : 1.;
+  const double scale =
+    (du > 0. || dv > 0.) ? std::min(du > 0. ? 0.9 * W / du : 1e300, dv > 0. ? 0.9 * H / dv : 1e300) : 1.;
   const double uc = 0.5 * (umin + umax), vc = 0.5 * (vmin + vmax);
 
   const float nothing = -std::numeric_limits<float>::infinity();
@@ -221,7 +220,7 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
   const Vec3 warm{{0.96, 0.58, 0.22}};
   const float grey = 0.6f;
 
-  for(std::size_t i = 0; i < points.size(); ++i)
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
     const Vec3 q = minus(points[i], centre);
     const bool unoriented = normals[i][0] == 0. && normals[i][1] == 0. && normals[i][2] == 0.;
@@ -235,9 +234,9 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
     const double world_radius = std::max(unoriented ? 0.5 * radii[i] : radii[i], 0.75 * ss / scale);
     const double rp = world_radius * scale;
     Vec3 c{{0., 0., 0.}};
-    if(unoriented)
+    if (unoriented)
       c = Vec3{{grey, grey, grey}};
-    else if(ne > 0.)
+    else if (ne > 0.)
       c = scaled(warm, 0.22 + 0.78 * std::max(0., dot(n, light)));
     // Tangent-plane disc: a pixel offset (a, b) along (r, t) lies at depth
     // offset z with nr a + nt b + ne z = 0, inside when a^2 + b^2 + z^2 <= R^2.
@@ -245,19 +244,19 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
     const int x0 = std::max(0, int(std::floor(px - rp))), x1 = std::min(W - 1, int(std::ceil(px + rp)));
     const int y0 = std::max(0, int(std::floor(py - rp))), y1 = std::min(H - 1, int(std::ceil(py + rp)));
     const double R2 = world_radius * world_radius;
-    for(int y = y0; y <= y1; ++y)
-      for(int x = x0; x <= x1; ++x)
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
       {
         const double a = (x + 0.5 - px) / scale, b = -(y + 0.5 - py) / scale;
         const double z = -(nr * a + nt * b) / ne_c;
-        if(a * a + b * b + z * z > R2)
+        if (a * a + b * b + z * z > R2)
           continue;
         const std::size_t k = std::size_t(y) * W + x;
         const float zd = float(d + z);
-        if(zd > depth[k])
+        if (zd > depth[k])
         {
           depth[k] = zd;
-          for(int j = 0; j < 3; ++j)
+          for (int j = 0; j < 3; ++j)
             colour[3 * k + j] = float(c[j]);
         }
       }
@@ -265,28 +264,28 @@ inline Render_result render_points(const std::vector<Vec3>& points, const std::v
 
   // Down-sample (ss x ss box filter) to 8-bit RGB.
   std::vector<std::uint8_t> rgb(std::size_t(settings.width) * settings.height * 3);
-  for(int y = 0; y < settings.height; ++y)
-    for(int x = 0; x < settings.width; ++x)
+  for (int y = 0; y < settings.height; ++y)
+    for (int x = 0; x < settings.width; ++x)
     {
       float sum[3] = {0.f, 0.f, 0.f};
-      for(int sy = 0; sy < ss; ++sy)
-        for(int sx = 0; sx < ss; ++sx)
+      for (int sy = 0; sy < ss; ++sy)
+        for (int sx = 0; sx < ss; ++sx)
         {
           const std::size_t k = std::size_t(y * ss + sy) * W + (x * ss + sx);
-          for(int j = 0; j < 3; ++j)
+          for (int j = 0; j < 3; ++j)
             sum[j] += colour[3 * k + j];
         }
       const std::size_t o = (std::size_t(y) * settings.width + x) * 3;
-      for(int j = 0; j < 3; ++j)
+      for (int j = 0; j < 3; ++j)
         rgb[o + j] = std::uint8_t(std::lround(std::clamp(sum[j] / (ss * ss), 0.f, 1.f) * 255.f));
     }
-  for(std::size_t k = 0; k < depth.size(); ++k)
+  for (std::size_t k = 0; k < depth.size(); ++k)
   {
-    if(depth[k] == nothing)
+    if (depth[k] == nothing)
       ++result.background_pixels;
-    else if(colour[3 * k] == 0.f && colour[3 * k + 1] == 0.f && colour[3 * k + 2] == 0.f)
+    else if (colour[3 * k] == 0.f && colour[3 * k + 1] == 0.f && colour[3 * k + 2] == 0.f)
       ++result.back_pixels;
-    else if(colour[3 * k] == grey && colour[3 * k + 1] == grey && colour[3 * k + 2] == grey)
+    else if (colour[3 * k] == grey && colour[3 * k + 1] == grey && colour[3 * k + 2] == grey)
       ++result.unoriented_pixels;
     else
       ++result.front_pixels;

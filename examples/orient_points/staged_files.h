@@ -34,8 +34,8 @@ inline volatile std::sig_atomic_t staged_count = 0;
 
 extern "C" inline void remove_staged_and_exit(int sig)
 {
-  for(int i = 0; i < staged_count; ++i)
-    if(staged_paths[i][0] != '\0')
+  for (int i = 0; i < staged_count; ++i)
+    if (staged_paths[i][0] != '\0')
       ::unlink(staged_paths[i]);
   ::_exit(128 + sig);
 }
@@ -60,13 +60,13 @@ public:
   /// `what` names the target in error messages ("OUTPUT", "MESH", ...).
   std::string add(const std::string& target, const std::string& what)
   {
-    for(const Item& item : items_)
-      if(item.target == target)
+    for (const Item& item : items_)
+      if (item.target == target)
         throw Error(what + " '" + target + "' is also the " + item.what);
     struct stat st;
-    if(::stat(target.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    if (::stat(target.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
       throw Error(what + " '" + target + "' is a folder");
-    if(items_.size() >= std::size_t(internal::max_staged) || target.size() + 32 >= 4096)
+    if (items_.size() >= std::size_t(internal::max_staged) || target.size() + 32 >= 4096)
       throw Error(what + " '" + target + "': path too long");
 
     const std::size_t slash = target.find_last_of('/');
@@ -76,7 +76,7 @@ public:
     std::vector<char> buffer(temp.begin(), temp.end());
     buffer.push_back('\0');
     const int fd = ::mkstemp(buffer.data());
-    if(fd < 0)
+    if (fd < 0)
       throw Error("cannot write " + what + " '" + target + "': " + std::strerror(errno));
     // mkstemp() makes the file private (0600); give it the usual permissions.
     const mode_t mask = ::umask(0);
@@ -94,10 +94,10 @@ public:
   /// Renames the temporary of `target` (as given to add()) onto it.
   void commit(const std::string& target)
   {
-    for(std::size_t i = 0; i < items_.size(); ++i)
-      if(items_[i].target == target && !items_[i].temp.empty())
+    for (std::size_t i = 0; i < items_.size(); ++i)
+      if (items_[i].target == target && !items_[i].temp.empty())
       {
-        if(std::rename(items_[i].temp.c_str(), items_[i].target.c_str()) != 0)
+        if (std::rename(items_[i].temp.c_str(), items_[i].target.c_str()) != 0)
           throw Error("cannot write " + items_[i].what + " '" + items_[i].target + "': " + std::strerror(errno));
         items_[i].temp.clear();
         internal::staged_paths[i][0] = '\0';
@@ -112,8 +112,8 @@ public:
   /// Removes the temporaries not yet renamed.
   void discard()
   {
-    for(std::size_t i = 0; i < items_.size(); ++i)
-      if(!items_[i].temp.empty())
+    for (std::size_t i = 0; i < items_.size(); ++i)
+      if (!items_[i].temp.empty())
       {
         std::remove(items_[i].temp.c_str());
         items_[i].temp.clear();
@@ -136,7 +136,7 @@ inline void check_not_input(const std::string& target, const std::string& what, 
   struct stat target_status, input_status;
   const bool same_file = ::stat(target.c_str(), &target_status) == 0 && ::stat(input.c_str(), &input_status) == 0 &&
                          target_status.st_dev == input_status.st_dev && target_status.st_ino == input_status.st_ino;
-  if(target == input || same_file)
+  if (target == input || same_file)
     throw Error(what + " '" + target + "' is INPUT; nothing was written");
 }
 

@@ -31,9 +31,9 @@ inline std::string remove_outliers_beyond(std::vector<Entry>& points, double fac
   const auto np = CGAL::parameters::point_map(Point_map());
   const double mean = CGAL::compute_average_spacing<Concurrency>(points, k, np);
   const std::size_t before = points.size();
-  points.erase(CGAL::remove_outliers<Concurrency>(points, k,
-                                                  np.threshold_percent(100.).threshold_distance(factor * mean)),
-               points.end());
+  points.erase(
+    CGAL::remove_outliers<Concurrency>(points, k, np.threshold_percent(100.).threshold_distance(factor * mean)),
+    points.end());
   const std::size_t removed = before - points.size();
   // CGAL's score: the root mean square of the distances to the k neighbours.
   return std::to_string(removed) + (removed == 1 ? " outlier" : " outliers") +
@@ -59,25 +59,25 @@ inline std::size_t keep_only(std::size_t size, std::vector<Entry>& work, std::ve
                              Point_set& file_points)
 {
   std::vector<std::size_t> new_index(size, std::size_t(-1));
-  for(const Entry& e : work)
+  for (const Entry& e : work)
     new_index[std::get<2>(e)] = 0;
-  for(const Entry& e : non_finite)
+  for (const Entry& e : non_finite)
     new_index[std::get<2>(e)] = 0;
   std::size_t count = 0;
-  for(std::size_t& index : new_index)
-    if(index == 0)
+  for (std::size_t& index : new_index)
+    if (index == 0)
       index = count++;
-  std::sort(work.begin(), work.end(), [](const Entry& a, const Entry& b) { return std::get<2>(a) < std::get<2>(b); });
-  for(Entry& e : work)
+  std::sort(work.begin(), work.end(),
+            [](const Entry& a, const Entry& b) { return std::get<2>(a) < std::get<2>(b); });
+  for (Entry& e : work)
     std::get<2>(e) = new_index[std::get<2>(e)];
-  for(Entry& e : non_finite)
+  for (Entry& e : non_finite)
     std::get<2>(e) = new_index[std::get<2>(e)];
   // A freshly read Point_set_3's index is the point's place in INPUT.
-  file_points.remove(std::stable_partition(file_points.begin(), file_points.end(),
-                                           [&new_index](Point_set::Index i) {
-                                             return new_index[std::size_t(i)] != std::size_t(-1);
-                                           }),
-                     file_points.end());
+  file_points.remove(
+    std::stable_partition(file_points.begin(), file_points.end(),
+                          [&new_index](Point_set::Index i) { return new_index[std::size_t(i)] != std::size_t(-1); }),
+    file_points.end());
   file_points.collect_garbage();
   return count;
 }

@@ -25,7 +25,7 @@ inline bool usable_normal(const Vector& n)
 inline void make_unit(Vector& n)
 {
   Vector unit;
-  if(CGAL::Orient_by_contraction_visibility::internal::unit_vector(n.x(), n.y(), n.z(), unit))
+  if (CGAL::Orient_by_contraction_visibility::internal::unit_vector(n.x(), n.y(), n.z(), unit))
     n = unit;
 }
 
@@ -36,7 +36,7 @@ inline std::string unoriented_note(std::size_t unoriented, std::size_t non_finit
 {
   std::string causes;
   const auto cause = [&causes](std::size_t count, const std::string& why) {
-    if(count > 0)
+    if (count > 0)
       causes += (causes.empty() ? "" : ", ") + std::to_string(count) + " " + why;
   };
   cause(non_finite, "with non-finite coordinates");

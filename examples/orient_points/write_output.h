@@ -27,24 +27,23 @@ namespace orient_points {
 inline void put_normals(const std::vector<Entry>& points, bool confidence, bool drop_unoriented,
                         Point_set& file_points)
 {
-  if(!file_points.has_normal_map())
+  if (!file_points.has_normal_map())
     file_points.add_normal_map();
   Point_set::Property_map<int> votes;
-  if(confidence)
+  if (confidence)
     votes = file_points.add_property_map<int>("confidence", 0).first;
   auto it = file_points.begin();
-  for(const Entry& e : points)
+  for (const Entry& e : points)
   {
     file_points.normal(*it) = std::get<1>(e);
-    if(confidence)
+    if (confidence)
       votes[*it] = std::get<3>(e);
     ++it;
   }
-  if(drop_unoriented)
-    file_points.remove(std::stable_partition(file_points.begin(), file_points.end(),
-                                             [&file_points](Point_set::Index i) {
-                                               return file_points.normal(i) != CGAL::NULL_VECTOR;
-                                             }),
+  if (drop_unoriented)
+    file_points.remove(std::stable_partition(
+                         file_points.begin(), file_points.end(),
+                         [&file_points](Point_set::Index i) { return file_points.normal(i) != CGAL::NULL_VECTOR; }),
                        file_points.end());
 }
 
@@ -54,11 +53,11 @@ inline void write_points(const std::string& path, const std::string& extension, 
 {
   std::ofstream os(path, std::ios::binary);
   bool ok = bool(os);
-  if(ok)
+  if (ok)
   {
-    if(extension == "ply")
+    if (extension == "ply")
     {
-      if(ascii)
+      if (ascii)
         CGAL::IO::set_ascii_mode(os);
       else
         CGAL::IO::set_binary_mode(os);
@@ -69,7 +68,7 @@ inline void write_points(const std::string& path, const std::string& extension, 
     os.close();
     ok = ok && bool(os);
   }
-  if(!ok)
+  if (!ok)
     throw Error("cannot write OUTPUT: " + std::string(std::strerror(errno)));
 }
 
@@ -77,12 +76,13 @@ inline void write_points(const std::string& path, const std::string& extension, 
 inline std::string kept_properties(const Point_set& points, bool confidence, const std::string& extension)
 {
   std::string names;
-  for(const std::string& name : points.base().properties())
-    if(name != "index" && name != "point" && name != "normal" && (name != "confidence" || !confidence))
+  for (const std::string& name : points.base().properties())
+    if (name != "index" && name != "point" && name != "normal" && (name != "confidence" || !confidence))
       names += (names.empty() ? "" : ", ") + name;
-  if(names.empty())
+  if (names.empty())
     return std::string();
-  return extension == "ply" ? ", and INPUT's properties " + names : " (a PLY OUTPUT would keep INPUT's " + names + ")";
+  return extension == "ply" ? ", and INPUT's properties " + names
+                            : " (a PLY OUTPUT would keep INPUT's " + names + ")";
 }
 
 /// What the write stage's summary line says of OUTPUT after its path.

@@ -256,8 +256,7 @@ namespace CGAL {
    Bad data (empty range, non-finite coordinates, zero normals, duplicates,
    degenerate configurations) never throws.
 */
-template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
-          typename PointRange,
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange,
           typename NamedParameters = parameters::Default_named_parameters>
 typename PointRange::iterator
 orient_by_contraction_visibility(PointRange& points, const NamedParameters& np = parameters::default_values())
@@ -275,9 +274,8 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
   const typename NP_helper::Point_map point_map = NP_helper::get_point_map(points, np);
   const typename NP_helper::Normal_map normal_map = NP_helper::get_normal_map(points, np);
   const Default_solver default_solver;
-  const typename std::decay<Solver_traits>::type solver_traits =
-    parameters::choose_parameter(parameters::get_parameter_reference(np, internal_np::sparse_linear_solver),
-                                 default_solver);
+  const typename std::decay<Solver_traits>::type solver_traits = parameters::choose_parameter(
+    parameters::get_parameter_reference(np, internal_np::sparse_linear_solver), default_solver);
 
   // The points that can be oriented (finite coordinates, a finite non-zero normal), in range order.
   const oriented::Orientable_input input = oriented::read_orientable_input(
@@ -317,9 +315,8 @@ orient_by_contraction_visibility(PointRange& points, const NamedParameters& np =
 
    \return as the overload above.
 */
-template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
-          typename PointRange, typename PointMap, typename NormalMap,
-          typename NamedParameters = parameters::Default_named_parameters>
+template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag, typename PointRange, typename PointMap,
+          typename NormalMap, typename NamedParameters = parameters::Default_named_parameters>
 typename PointRange::iterator
 orient_by_contraction_visibility(PointRange& points, PointMap point_map, NormalMap normal_map,
                                  const NamedParameters& np = parameters::default_values())

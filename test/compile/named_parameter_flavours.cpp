@@ -29,9 +29,9 @@ int main()
                        .number_of_neighbors(12)
                        .flavour_cref(2)
                        .flavour_ref(3);
-  const bool read = get_parameter(chain, np::flavour_compatibility) == 1 && get_parameter(chain, np::flavour_cref) == 2 &&
-                    get_parameter(chain, np::flavour_ref) == 3 && get_parameter(chain, np::number_of_neighbors) == 12 &&
-                    get_parameter(chain, np::point_map) == 7;
+  const bool read = get_parameter(chain, np::flavour_compatibility) == 1 &&
+                    get_parameter(chain, np::flavour_cref) == 2 && get_parameter(chain, np::flavour_ref) == 3 &&
+                    get_parameter(chain, np::number_of_neighbors) == 12 && get_parameter(chain, np::point_map) == 7;
   if (!read)
     std::fprintf(stderr, "a parameter of the chain was not read back\n");
   return read ? 0 : 1;

@@ -7,5 +7,5 @@
 
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 CGAL_add_named_parameter_with_compatibility(flavour_compatibility_t, flavour_compatibility, flavour_compatibility)
-CGAL_add_named_parameter_with_compatibility_cref_only(flavour_cref_t, flavour_cref, flavour_cref)
-CGAL_add_named_parameter_with_compatibility_ref_only(flavour_ref_t, flavour_ref, flavour_ref)
+  CGAL_add_named_parameter_with_compatibility_cref_only(flavour_cref_t, flavour_cref, flavour_cref)
+    CGAL_add_named_parameter_with_compatibility_ref_only(flavour_ref_t, flavour_ref, flavour_ref)

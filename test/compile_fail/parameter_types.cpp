@@ -21,14 +21,15 @@ int main()
   const auto maps = CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Point_with_normal>())
                       .normal_map(CGAL::Second_of_pair_property_map<Point_with_normal>());
 #if defined(NON_INTEGER_NEIGHBORS)
-  CGAL::orient_by_contraction_visibility(points, CGAL::parameters::orientation_parameters(maps).number_of_neighbors(3.7));
-#elif defined(SCALAR_VIEWPOINTS)
   CGAL::orient_by_contraction_visibility(points,
-                                         CGAL::parameters::orientation_parameters(maps).viewpoints(Kernel::Point_3(0, 0, 3)));
+                                         CGAL::parameters::orientation_parameters(maps).number_of_neighbors(3.7));
+#elif defined(SCALAR_VIEWPOINTS)
+  CGAL::orient_by_contraction_visibility(
+    points, CGAL::parameters::orientation_parameters(maps).viewpoints(Kernel::Point_3(0, 0, 3)));
 #else
-  CGAL::orient_by_contraction_visibility(points, CGAL::parameters::orientation_parameters(maps)
-                                                   .number_of_neighbors(12)
-                                                   .viewpoints(std::vector<Kernel::Point_3>{Kernel::Point_3(0, 0, 3)}));
+  CGAL::orient_by_contraction_visibility(
+    points, CGAL::parameters::orientation_parameters(maps).number_of_neighbors(12).viewpoints(
+              std::vector<Kernel::Point_3>{Kernel::Point_3(0, 0, 3)}));
 #endif
   return 0;
 }

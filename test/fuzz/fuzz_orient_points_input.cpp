@@ -52,10 +52,10 @@ bool orientable(const op::Entry& e)
 void orient_and_check(std::vector<op::Entry>& points, std::size_t neighbors)
 {
   const std::vector<op::Entry> before = points;
-  const auto first_unoriented = CGAL::orient_by_contraction_visibility(
-    points, CGAL::parameters::number_of_neighbors(neighbors)
-              .point_map(CGAL::Nth_of_tuple_property_map<0, op::Entry>())
-              .normal_map(CGAL::Nth_of_tuple_property_map<1, op::Entry>()));
+  const auto first_unoriented =
+    CGAL::orient_by_contraction_visibility(points, CGAL::parameters::number_of_neighbors(neighbors)
+                                                     .point_map(CGAL::Nth_of_tuple_property_map<0, op::Entry>())
+                                                     .normal_map(CGAL::Nth_of_tuple_property_map<1, op::Entry>()));
   const std::size_t oriented = std::size_t(first_unoriented - points.begin());
   std::size_t orientable_count = 0;
   for (const op::Entry& e : before)
@@ -68,8 +68,9 @@ void orient_and_check(std::vector<op::Entry>& points, std::size_t neighbors)
     if (i > 0 && (i < oriented) == (i - 1 < oriented) && std::get<2>(e) <= std::get<2>(points[i - 1]))
       contract_broken("the order of the points changed within a part");
     // `before` is in INPUT order, indices increasing (non-finite points are not in it).
-    const auto input = std::lower_bound(before.begin(), before.end(), std::get<2>(e),
-                                        [](const op::Entry& b, std::size_t index) { return std::get<2>(b) < index; });
+    const auto input =
+      std::lower_bound(before.begin(), before.end(), std::get<2>(e),
+                       [](const op::Entry& b, std::size_t index) { return std::get<2>(b) < index; });
     if (input == before.end() || std::get<2>(*input) != std::get<2>(e))
       contract_broken("a point that was not in the input");
     const op::Vector& in = std::get<1>(*input);
@@ -104,8 +105,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   static const char* const extensions[] = {"xyz", "pwn", "ply", "off"};
   const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") +
-                           "/fuzz_orient_points_input_" + std::to_string(::getpid()) + "." +
-                           extensions[data[0] % 4];
+                           "/fuzz_orient_points_input_" + std::to_string(::getpid()) + "." + extensions[data[0] % 4];
   {
     std::ofstream file(path, std::ios::binary);
     file.write(reinterpret_cast<const char*>(data + 1), std::streamsize(size - 1));
@@ -120,9 +120,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     input = op::read_input(path, chatter);
     read = true;
   }
-  catch (const op::Error&) {}
-  catch (const CGAL::Failure_exception&) {}
-  catch (const std::bad_alloc&) {}
+  catch (const op::Error&)
+  {}
+  catch (const CGAL::Failure_exception&)
+  {}
+  catch (const std::bad_alloc&)
+  {}
   std::cerr.rdbuf(cerr_buffer);
   std::remove(path.c_str());
   if (!read)

@@ -14,8 +14,8 @@
 
 namespace test_support {
 
-inline std::vector<std::array<double, 3> > coordinates_of(
-  const std::vector<CGAL::Orient_by_contraction_visibility::internal::Point>& points)
+inline std::vector<std::array<double, 3> >
+coordinates_of(const std::vector<CGAL::Orient_by_contraction_visibility::internal::Point>& points)
 {
   std::vector<std::array<double, 3> > c;
   for (const auto& p : points)
@@ -23,8 +23,8 @@ inline std::vector<std::array<double, 3> > coordinates_of(
   return c;
 }
 
-inline std::vector<CGAL::Orient_by_contraction_visibility::internal::Point> normalized(
-  const std::vector<CGAL::Orient_by_contraction_visibility::internal::Point>& points)
+inline std::vector<CGAL::Orient_by_contraction_visibility::internal::Point>
+normalized(const std::vector<CGAL::Orient_by_contraction_visibility::internal::Point>& points)
 {
   namespace internal = CGAL::Orient_by_contraction_visibility::internal;
   const internal::Normalized_frame frame = internal::normalized_frame(coordinates_of(points));

@@ -57,8 +57,8 @@ inline std::size_t sign_differences(const std::vector<Vector_3>& a, const std::v
 /// CGAL::orient_by_contraction_visibility with `np` (point and normal maps are added).
 template <typename ConcurrencyTag = CGAL::Parallel_if_available_tag,
           typename NamedParameters = CGAL::Orientation_named_parameters<bool, CGAL::internal_np::all_default_t> >
-std::vector<Vector_3> contraction_visibility(const std::vector<Point_3>& points, const std::vector<Vector_3>& normals,
-                                             std::size_t* unoriented = nullptr,
+std::vector<Vector_3> contraction_visibility(const std::vector<Point_3>& points,
+                                             const std::vector<Vector_3>& normals, std::size_t* unoriented = nullptr,
                                              const NamedParameters& np = CGAL::parameters::orientation_parameters())
 {
   std::vector<Indexed_point> data = indexed(points, normals);

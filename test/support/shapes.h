@@ -33,7 +33,8 @@ inline Vector_3 random_direction(std::mt19937& random)
 
 /// n points on the sphere (center, radius); with `upper_half_only`, the open
 /// hemisphere z >= center.z.
-inline Sample sphere(std::size_t n, const Point_3& center, double radius, unsigned seed, bool upper_half_only = false)
+inline Sample sphere(std::size_t n, const Point_3& center, double radius, unsigned seed,
+                     bool upper_half_only = false)
 {
   std::mt19937 random(seed);
   Sample s;
@@ -85,12 +86,30 @@ inline Sample plate(std::size_t n, double thickness, unsigned seed)
     const double a = unit(random), b = unit(random);
     switch (f)
     {
-    case 0: s.points.emplace_back(a, b, h); s.true_normals.emplace_back(0, 0, 1); break;
-    case 1: s.points.emplace_back(a, b, -h); s.true_normals.emplace_back(0, 0, -1); break;
-    case 2: s.points.emplace_back(1, a, b * h); s.true_normals.emplace_back(1, 0, 0); break;
-    case 3: s.points.emplace_back(-1, a, b * h); s.true_normals.emplace_back(-1, 0, 0); break;
-    case 4: s.points.emplace_back(a, 1, b * h); s.true_normals.emplace_back(0, 1, 0); break;
-    default: s.points.emplace_back(a, -1, b * h); s.true_normals.emplace_back(0, -1, 0); break;
+    case 0:
+      s.points.emplace_back(a, b, h);
+      s.true_normals.emplace_back(0, 0, 1);
+      break;
+    case 1:
+      s.points.emplace_back(a, b, -h);
+      s.true_normals.emplace_back(0, 0, -1);
+      break;
+    case 2:
+      s.points.emplace_back(1, a, b * h);
+      s.true_normals.emplace_back(1, 0, 0);
+      break;
+    case 3:
+      s.points.emplace_back(-1, a, b * h);
+      s.true_normals.emplace_back(-1, 0, 0);
+      break;
+    case 4:
+      s.points.emplace_back(a, 1, b * h);
+      s.true_normals.emplace_back(0, 1, 0);
+      break;
+    default:
+      s.points.emplace_back(a, -1, b * h);
+      s.true_normals.emplace_back(0, -1, 0);
+      break;
     }
   }
   return s;

@@ -67,7 +67,7 @@ bool finite(const Point& p) { return std::isfinite(p.x()) && std::isfinite(p.y()
 
 bool same_coordinate(double a, double b)
 {
-  if(std::isnan(a) || std::isnan(b))
+  if (std::isnan(a) || std::isnan(b))
     return std::isnan(a) && std::isnan(b);
   return std::abs(a - b) <= 1e-12 * (1. + std::abs(a));
 }
@@ -91,47 +91,47 @@ template <typename T>
 std::string compare_property(const Point_set& reference, const Point_set& output, const std::string& name)
 {
   const auto [expected, in_reference] = reference.property_map<T>(name);
-  if(!in_reference)
+  if (!in_reference)
     return "-";
   const auto [written, in_output] = output.property_map<T>(name);
-  if(!in_output)
+  if (!in_output)
     return "OUTPUT has no property " + name + " of the reference's type";
   auto it = output.begin();
   std::size_t i = 0;
-  for(auto ref = reference.begin(); ref != reference.end(); ++ref, ++it, ++i)
-    if(!(expected[*ref] == written[*it]))
+  for (auto ref = reference.begin(); ref != reference.end(); ++ref, ++it, ++i)
+    if (!(expected[*ref] == written[*it]))
       return "property " + name + " differs at point " + std::to_string(i);
   return "";
 }
 
 int check_properties(int argc, char** argv)
 {
-  if(argc != 4)
+  if (argc != 4)
     return fail("properties REFERENCE OUTPUT");
   Point_set reference, output;
-  if(!CGAL::IO::read_point_set(argv[2], reference))
+  if (!CGAL::IO::read_point_set(argv[2], reference))
     return fail(std::string("cannot read reference ") + argv[2]);
-  if(!CGAL::IO::read_point_set(argv[3], output))
+  if (!CGAL::IO::read_point_set(argv[3], output))
     return fail(std::string("cannot read output ") + argv[3]);
-  if(output.size() != reference.size())
+  if (output.size() != reference.size())
     return fail("output has " + std::to_string(output.size()) + " points, expected " +
                 std::to_string(reference.size()));
   std::string checked;
-  for(const std::string& name : reference.base().properties())
+  for (const std::string& name : reference.base().properties())
   {
-    if(name == "index" || name == "point" || name == "normal")
+    if (name == "index" || name == "point" || name == "normal")
       continue;
     std::string result = compare_property<unsigned char>(reference, output, name);
-    for(const auto& compare : {compare_property<int>, compare_property<float>, compare_property<double>})
-      if(result == "-")
+    for (const auto& compare : {compare_property<int>, compare_property<float>, compare_property<double>})
+      if (result == "-")
         result = compare(reference, output, name);
-    if(result == "-")
+    if (result == "-")
       return fail("reference property " + name + " has a type the check does not know");
-    if(!result.empty())
+    if (!result.empty())
       return fail(result);
     checked += " " + name;
   }
-  if(checked.empty())
+  if (checked.empty())
     return fail("the reference has no property to compare");
   std::cout << "OK: " << output.size() << " points, the same" << checked << std::endl;
   return 0;
@@ -139,52 +139,59 @@ int check_properties(int argc, char** argv)
 
 int check_points(int argc, char** argv)
 {
-  if(argc < 4)
+  if (argc < 4)
     return fail("points REFERENCE OUTPUT [options]");
   bool dropped = false, confidence = false, inward = false, subset = false;
   double min_outward = 0.99, min_voted = 0.5;
-  for(int i = 4; i < argc; ++i)
+  for (int i = 4; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if(a == "--dropped") dropped = true;
-    else if(a == "--subset") subset = true;
-    else if(a == "--confidence") confidence = true;
-    else if(a == "--inward") inward = true;
-    else if(a == "--min-outward" && i + 1 < argc) min_outward = std::atof(argv[++i]);
-    else if(a == "--min-voted" && i + 1 < argc) min_voted = std::atof(argv[++i]);
-    else return fail("unknown option " + a);
+    if (a == "--dropped")
+      dropped = true;
+    else if (a == "--subset")
+      subset = true;
+    else if (a == "--confidence")
+      confidence = true;
+    else if (a == "--inward")
+      inward = true;
+    else if (a == "--min-outward" && i + 1 < argc)
+      min_outward = std::atof(argv[++i]);
+    else if (a == "--min-voted" && i + 1 < argc)
+      min_voted = std::atof(argv[++i]);
+    else
+      return fail("unknown option " + a);
   }
   Point_set reference, output;
-  if(!CGAL::IO::read_point_set(argv[2], reference))
+  if (!CGAL::IO::read_point_set(argv[2], reference))
     return fail(std::string("cannot read reference ") + argv[2]);
-  if(!CGAL::IO::read_point_set(argv[3], output))
+  if (!CGAL::IO::read_point_set(argv[3], output))
     return fail(std::string("cannot read output ") + argv[3]);
-  if(!output.has_normal_map())
+  if (!output.has_normal_map())
     return fail("output has no normals");
 
   // Which reference points can be oriented: finite, and a non-zero normal
   // when the reference has normals.
   std::vector<Point> expected_points;
   std::vector<bool> expected_orientable;
-  for(auto it = reference.begin(); it != reference.end(); ++it)
+  for (auto it = reference.begin(); it != reference.end(); ++it)
   {
-    const bool orientable = finite(reference.point(*it)) &&
-                            (!reference.has_normal_map() || reference.normal(*it) != CGAL::NULL_VECTOR);
-    if(dropped && !orientable)
+    const bool orientable =
+      finite(reference.point(*it)) && (!reference.has_normal_map() || reference.normal(*it) != CGAL::NULL_VECTOR);
+    if (dropped && !orientable)
       continue;
     expected_points.push_back(reference.point(*it));
     expected_orientable.push_back(orientable);
   }
-  if(subset) // the reference points that OUTPUT kept, in order
+  if (subset) // the reference points that OUTPUT kept, in order
   {
     std::vector<Point> kept;
     std::vector<bool> kept_orientable;
     std::size_t j = 0;
-    for(auto it = output.begin(); it != output.end(); ++it, ++j)
+    for (auto it = output.begin(); it != output.end(); ++it, ++j)
     {
-      while(j < expected_points.size() && !same_point(expected_points[j], output.point(*it)))
+      while (j < expected_points.size() && !same_point(expected_points[j], output.point(*it)))
         ++j;
-      if(j == expected_points.size())
+      if (j == expected_points.size())
         return fail("output point " + str(output.point(*it)) + " is not in the reference, in its order");
       kept.push_back(expected_points[j]);
       kept_orientable.push_back(expected_orientable[j]);
@@ -192,57 +199,57 @@ int check_points(int argc, char** argv)
     expected_points.swap(kept);
     expected_orientable.swap(kept_orientable);
   }
-  if(output.size() != expected_points.size())
+  if (output.size() != expected_points.size())
     return fail("output has " + std::to_string(output.size()) + " points, expected " +
                 std::to_string(expected_points.size()));
 
   std::pair<Point_set::Property_map<int>, bool> votes(Point_set::Property_map<int>(), false);
   votes = output.property_map<int>("confidence");
-  if(confidence && !votes.second)
+  if (confidence && !votes.second)
     return fail("output has no int property 'confidence'");
-  if(!confidence && votes.second)
+  if (!confidence && votes.second)
     return fail("output has a 'confidence' property it was not asked for");
 
   std::size_t i = 0, orientable = 0, outward = 0, radial = 0, voted = 0;
-  for(auto it = output.begin(); it != output.end(); ++it, ++i)
+  for (auto it = output.begin(); it != output.end(); ++it, ++i)
   {
     const Point& p = output.point(*it);
     const Vector& n = output.normal(*it);
-    if(!same_point(p, expected_points[i]))
+    if (!same_point(p, expected_points[i]))
       return fail("point " + std::to_string(i) + " is " + str(p) + ", expected " + str(expected_points[i]) +
                   " (order or coordinates not kept)");
     const int vote = votes.second ? votes.first[*it] : 0;
-    if(!expected_orientable[i])
+    if (!expected_orientable[i])
     {
-      if(n != CGAL::NULL_VECTOR)
+      if (n != CGAL::NULL_VECTOR)
         return fail("unorientable point " + std::to_string(i) + " has a non-zero normal");
-      if(vote != 0)
+      if (vote != 0)
         return fail("unorientable point " + std::to_string(i) + " has the vote " + std::to_string(vote));
       continue;
     }
     ++orientable;
     const double length = std::sqrt(n.squared_length());
-    if(!(std::abs(length - 1.) < 1e-6))
+    if (!(std::abs(length - 1.) < 1e-6))
       return fail("normal " + std::to_string(i) + " has length " + std::to_string(length));
     const Vector r = (p - sphere_centre) / std::sqrt((p - sphere_centre).squared_length());
     const double d = (inward ? -1. : 1.) * (n * r);
     outward += d > 0. ? 1 : 0;
     radial += std::abs(d) > 0.95 ? 1 : 0;
-    if(std::abs(vote) > 64)
+    if (std::abs(vote) > 64)
       return fail("vote " + std::to_string(vote) + " of point " + std::to_string(i) + " is out of range");
     voted += vote != 0 ? 1 : 0;
   }
-  if(orientable == 0)
+  if (orientable == 0)
     return fail("no orientable point");
   const double outward_share = double(outward) / double(orientable);
   const double radial_share = double(radial) / double(orientable);
   const double voted_share = double(voted) / double(orientable);
-  if(outward_share < min_outward)
-    return fail(std::string(inward ? "inward" : "outward") + " share " + std::to_string(outward_share) +
-                " below " + std::to_string(min_outward));
-  if(radial_share < 0.95)
+  if (outward_share < min_outward)
+    return fail(std::string(inward ? "inward" : "outward") + " share " + std::to_string(outward_share) + " below " +
+                std::to_string(min_outward));
+  if (radial_share < 0.95)
     return fail("only " + std::to_string(radial_share) + " of the normals lie along the radius");
-  if(confidence && voted_share < min_voted)
+  if (confidence && voted_share < min_voted)
     return fail("only " + std::to_string(voted_share) + " of the points have a non-zero vote");
   std::cout << "OK: " << output.size() << " points in order, " << orientable << " oriented, "
             << (inward ? "inward " : "outward ") << outward_share << ", radial " << radial_share
@@ -252,102 +259,115 @@ int check_points(int argc, char** argv)
 
 int check_mesh(int argc, char** argv)
 {
-  if(argc < 3)
+  if (argc < 3)
     return fail("mesh MESH [--min-faces N] [--open] [--any-shape]");
   std::size_t min_faces = 100;
   bool open = false, any_shape = false;
-  for(int i = 3; i < argc; ++i)
+  for (int i = 3; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if(a == "--min-faces" && i + 1 < argc) min_faces = std::size_t(std::atol(argv[++i]));
-    else if(a == "--open") open = true;
-    else if(a == "--any-shape") any_shape = true;
-    else return fail("unknown option " + a);
+    if (a == "--min-faces" && i + 1 < argc)
+      min_faces = std::size_t(std::atol(argv[++i]));
+    else if (a == "--open")
+      open = true;
+    else if (a == "--any-shape")
+      any_shape = true;
+    else
+      return fail("unknown option " + a);
   }
   CGAL::Surface_mesh<Point> mesh;
-  if(!CGAL::IO::read_polygon_mesh(argv[2], mesh))
+  if (!CGAL::IO::read_polygon_mesh(argv[2], mesh))
     return fail(std::string("cannot read mesh ") + argv[2]);
-  if(mesh.number_of_faces() < min_faces)
+  if (mesh.number_of_faces() < min_faces)
     return fail("mesh has " + std::to_string(mesh.number_of_faces()) + " faces, expected at least " +
                 std::to_string(min_faces));
-  if(!CGAL::is_triangle_mesh(mesh))
+  if (!CGAL::is_triangle_mesh(mesh))
     return fail("mesh is not a triangle mesh");
-  if(CGAL::is_closed(mesh) == open)
+  if (CGAL::is_closed(mesh) == open)
     return fail(open ? "mesh is closed" : "mesh is not closed");
   double sum = 0., worst = 0.;
-  for(auto v : mesh.vertices())
+  for (auto v : mesh.vertices())
   {
     const double r = std::sqrt(CGAL::squared_distance(mesh.point(v), sphere_centre));
     sum += r;
     worst = std::max(worst, std::abs(r - sphere_radius));
   }
   const double mean = sum / double(mesh.number_of_vertices());
-  if(!any_shape && (std::abs(mean - sphere_radius) > 0.03 * sphere_radius || worst > 0.1 * sphere_radius))
+  if (!any_shape && (std::abs(mean - sphere_radius) > 0.03 * sphere_radius || worst > 0.1 * sphere_radius))
     return fail("vertices are not on the sphere: mean radius " + std::to_string(mean) + ", worst deviation " +
                 std::to_string(worst));
-  std::cout << "OK: " << (open ? "open" : "closed") << " mesh, " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
-            << " faces, mean radius " << mean << ", worst deviation " << worst << std::endl;
+  std::cout << "OK: " << (open ? "open" : "closed") << " mesh, " << mesh.number_of_vertices() << " vertices, "
+            << mesh.number_of_faces() << " faces, mean radius " << mean << ", worst deviation " << worst
+            << std::endl;
   return 0;
 }
 
 int check_png(int argc, char** argv)
 {
-  if(argc < 5)
+  if (argc < 5)
     return fail("png PICTURE W H [bounds]");
   const unsigned width = unsigned(std::atol(argv[3])), height = unsigned(std::atol(argv[4]));
   double min_front = 0., max_front = 1., min_back = 0., max_back = 1., min_grey = 0., max_grey = 1.;
-  for(int i = 5; i < argc; ++i)
+  for (int i = 5; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if(i + 1 >= argc) return fail("option " + a + " needs a value");
+    if (i + 1 >= argc)
+      return fail("option " + a + " needs a value");
     const double v = std::atof(argv[++i]);
-    if(a == "--min-front") min_front = v;
-    else if(a == "--max-front") max_front = v;
-    else if(a == "--min-back") min_back = v;
-    else if(a == "--max-back") max_back = v;
-    else if(a == "--min-grey") min_grey = v;
-    else if(a == "--max-grey") max_grey = v;
-    else return fail("unknown option " + a);
+    if (a == "--min-front")
+      min_front = v;
+    else if (a == "--max-front")
+      max_front = v;
+    else if (a == "--min-back")
+      min_back = v;
+    else if (a == "--max-back")
+      max_back = v;
+    else if (a == "--min-grey")
+      min_grey = v;
+    else if (a == "--max-grey")
+      max_grey = v;
+    else
+      return fail("unknown option " + a);
   }
   png_image image;
   std::memset(&image, 0, sizeof(image));
   image.version = PNG_IMAGE_VERSION;
-  if(!png_image_begin_read_from_file(&image, argv[2]))
+  if (!png_image_begin_read_from_file(&image, argv[2]))
     return fail(std::string("libpng cannot read ") + argv[2] + ": " + image.message);
   image.format = PNG_FORMAT_RGB;
   std::vector<png_byte> pixels(PNG_IMAGE_SIZE(image));
-  if(!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr))
+  if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr))
     return fail(std::string("libpng cannot decode ") + argv[2] + ": " + image.message);
-  if(image.width != width || image.height != height)
+  if (image.width != width || image.height != height)
     return fail("picture is " + std::to_string(image.width) + "x" + std::to_string(image.height) + ", expected " +
                 std::to_string(width) + "x" + std::to_string(height));
   std::size_t covered = 0, front = 0, back = 0, grey = 0;
-  for(std::size_t k = 0; k + 2 < pixels.size(); k += 3)
+  for (std::size_t k = 0; k + 2 < pixels.size(); k += 3)
   {
     const int r = pixels[k], g = pixels[k + 1], b = pixels[k + 2];
-    if(r > 250 && g > 250 && b > 250)
+    if (r > 250 && g > 250 && b > 250)
       continue; // background
     ++covered;
-    if(r < 20 && g < 20 && b < 20)
+    if (r < 20 && g < 20 && b < 20)
       ++back;
-    else if(r > g && g > b && r > 40)
+    else if (r > g && g > b && r > 40)
       ++front;
-    else if(std::abs(r - g) < 10 && std::abs(g - b) < 10 && r > 110 && r < 200)
+    else if (std::abs(r - g) < 10 && std::abs(g - b) < 10 && r > 110 && r < 200)
       ++grey;
   }
   const double total = double(width) * double(height);
-  if(covered < 0.05 * total)
+  if (covered < 0.05 * total)
     return fail("only " + std::to_string(covered) + " of " + std::to_string(std::size_t(total)) +
                 " pixels show points");
   const double front_share = double(front) / double(covered), back_share = double(back) / double(covered);
-  if(front_share < min_front || front_share > max_front)
+  if (front_share < min_front || front_share > max_front)
     return fail("front-facing (warm) share " + std::to_string(front_share) + " not in [" +
                 std::to_string(min_front) + ", " + std::to_string(max_front) + "]");
   const double grey_share = double(grey) / double(covered);
-  if(grey_share < min_grey || grey_share > max_grey)
+  if (grey_share < min_grey || grey_share > max_grey)
     return fail("unoriented (grey) share " + std::to_string(grey_share) + " not in [" + std::to_string(min_grey) +
                 ", " + std::to_string(max_grey) + "]");
-  if(back_share < min_back || back_share > max_back)
+  if (back_share < min_back || back_share > max_back)
     return fail("back-facing (black) share " + std::to_string(back_share) + " not in [" + std::to_string(min_back) +
                 ", " + std::to_string(max_back) + "]");
   std::cout << "OK: " << width << "x" << height << " PNG, " << covered << " covered pixels, front " << front_share
@@ -360,13 +380,13 @@ int check_png(int argc, char** argv)
 int main(int argc, char** argv)
 {
   const std::string what = argc > 1 ? argv[1] : "";
-  if(what == "points")
+  if (what == "points")
     return check_points(argc, argv);
-  if(what == "properties")
+  if (what == "properties")
     return check_properties(argc, argv);
-  if(what == "mesh")
+  if (what == "mesh")
     return check_mesh(argc, argv);
-  if(what == "png")
+  if (what == "png")
     return check_png(argc, argv);
   return fail("usage: orient_points_check points|properties|mesh|png ...");
 }

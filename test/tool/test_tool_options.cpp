@@ -27,7 +27,7 @@ op::Options parse(const std::vector<std::string>& arguments)
   std::vector<std::string> storage{"orient_points"};
   storage.insert(storage.end(), arguments.begin(), arguments.end());
   std::vector<char*> argv;
-  for(std::string& a : storage)
+  for (std::string& a : storage)
     argv.push_back(a.data());
   return op::parse_options(int(argv.size()), argv.data());
 }
@@ -37,7 +37,7 @@ std::vector<std::string> words(const std::string& text)
 {
   std::istringstream is(text);
   std::vector<std::string> result;
-  for(std::string w; is >> w;)
+  for (std::string w; is >> w;)
     result.push_back(w);
   return result;
 }
@@ -57,7 +57,8 @@ const std::string input_and_targets = "sphere.xyz -o out.ply --reconstruct mesh.
 const Error_row error_rows[] = {
   {"no_arguments", "", "missing INPUT"},
   {"missing_output", "sphere.xyz --reconstruct mesh.off", "missing -o OUTPUT"},
-  {"two_inputs", "sphere.xyz sphere.xyz -o out.ply --reconstruct mesh.off --render picture.png", "one INPUT expected"},
+  {"two_inputs", "sphere.xyz sphere.xyz -o out.ply --reconstruct mesh.off --render picture.png",
+   "one INPUT expected"},
   {"output_extension", "sphere.xyz -o out.txt --render picture.png", "must end in .ply, .xyz or .pwn"},
   {"mesh_extension", "sphere.xyz -o out.ply --reconstruct mesh.stl --render picture.png",
    "must end in .off, .ply or .obj"},
@@ -77,17 +78,23 @@ const Error_row option_error_rows[] = {
   {"remove_outliers_zero", "--remove-outliers 0", "--remove-outliers must be positive"},
   {"simplify_text", "--simplify fine", "--simplify expects a number"},
   {"normal_neighbors_small", "--normal-neighbors 4", "at least 6 for jet"},
-  {"attraction_negative", "--attraction-weight -2", "--attraction-weight: the orienter's attraction_weight must be positive"},
-  {"attraction_zero", "--attraction-weight 0", "--attraction-weight: the orienter's attraction_weight must be positive"},
-  {"contraction_negative", "--contraction-weight -0.5", "--contraction-weight: the orienter's contraction_weight must be positive"},
+  {"attraction_negative", "--attraction-weight -2",
+   "--attraction-weight: the orienter's attraction_weight must be positive"},
+  {"attraction_zero", "--attraction-weight 0",
+   "--attraction-weight: the orienter's attraction_weight must be positive"},
+  {"contraction_negative", "--contraction-weight -0.5",
+   "--contraction-weight: the orienter's contraction_weight must be positive"},
   {"contraction_text", "--contraction-weight 0.5x", "--contraction-weight expects a number"},
   {"hpr_nan", "--hpr-exponent nan", "--hpr-exponent expects a number"},
   {"hpr_negative", "--hpr-exponent -1", "--hpr-exponent: the orienter's hpr_radius_exponent must be positive"},
   {"hpr_zero", "--hpr-exponent 0", "--hpr-exponent: the orienter's hpr_radius_exponent must be positive"},
-  {"confidence_scales_zero", "--confidence-scales 1,0", "--confidence-scales: the orienter's confidence_weight_scales must be positive"},
-  {"solved_points_zero", "--solved-points 0", "--solved-points: the orienter's maximum_number_of_solved_points must be at least 1"},
+  {"confidence_scales_zero", "--confidence-scales 1,0",
+   "--confidence-scales: the orienter's confidence_weight_scales must be positive"},
+  {"solved_points_zero", "--solved-points 0",
+   "--solved-points: the orienter's maximum_number_of_solved_points must be at least 1"},
   {"solved_points_text", "--solved-points some", "--solved-points expects a whole number"},
-  {"viewpoints_7", "--viewpoints 7", "--viewpoints: the orienter's number_of_viewcube_viewpoints must be 6, 14 or 26"},
+  {"viewpoints_7", "--viewpoints 7",
+   "--viewpoints: the orienter's number_of_viewcube_viewpoints must be 6, 14 or 26"},
   {"viewpoints_both", "--viewpoints 6 --viewpoints-file views.xyz", "not both"},
   {"normals_unknown", "--normals magic", "--normals must be jet, pca or input"},
   {"method_unknown", "--method magic", "--method must be"},
@@ -109,7 +116,7 @@ std::string error_text(const std::string& arguments)
     parse(words(arguments));
     return "(no error)";
   }
-  catch(const op::Error& e)
+  catch (const op::Error& e)
   {
     return e.what();
   }
@@ -148,7 +155,7 @@ std::string describe(const op::Options& o)
   const auto optional_number = [](const std::optional<double>& v) {
     std::ostringstream s;
     s.precision(17);
-    if(v)
+    if (v)
       s << *v;
     else
       s << "unset";
@@ -156,7 +163,7 @@ std::string describe(const op::Options& o)
   };
   const auto direction = [](const std::optional<std::array<double, 3>>& d) {
     std::ostringstream s;
-    if(d)
+    if (d)
       s << (*d)[0] << "," << (*d)[1] << "," << (*d)[2];
     else
       s << "unset";
@@ -168,7 +175,7 @@ std::string describe(const op::Options& o)
      << "\nviewpoint_count=" << o.viewpoint_count << "\nviewpoints_file=" << o.viewpoints_file
      << "\nhpr_exponent=" << o.hpr_exponent << "\nattraction_weight=" << o.attraction_weight
      << "\ncontraction_weight=" << optional_number(o.contraction_weight) << "\nconfidence_scales=";
-  for(double a : o.confidence_scales)
+  for (double a : o.confidence_scales)
     os << a << ";";
   os << "\nsolved_points=" << o.solved_points << "\nmst_neighbors=" << o.mst_neighbors << "\nascii=" << o.ascii
      << "\nconfidence=" << o.confidence << "\ndrop_unoriented=" << o.drop_unoriented
@@ -263,10 +270,13 @@ TEST_P(Parsed, gives_the_options)
   expected.input = "in.xyz";
   expected.output = "out.ply";
   GetParam().expected(expected);
-  EXPECT_EQ(describe(parse(words(GetParam().arguments))), describe(expected)) << "arguments: " << GetParam().arguments;
+  EXPECT_EQ(describe(parse(words(GetParam().arguments))), describe(expected))
+    << "arguments: " << GetParam().arguments;
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, Parsed, testing::ValuesIn(parsed_rows),
-                         [](const testing::TestParamInfo<Parsed_row>& info) { return std::string(info.param.name); });
+                         [](const testing::TestParamInfo<Parsed_row>& info) {
+                           return std::string(info.param.name);
+                         });
 
 } // namespace

@@ -58,11 +58,11 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   Orientation_named_parameters(const T& v) : cgal_parameters(v) {}
   Orientation_named_parameters(const T& v, const Base& b) : cgal_parameters(v, b) {}
 
-#define CGAL_add_named_parameter(X, Y, Z)                                      \
-  template <typename K>                                                        \
-  Orientation_named_parameters<K, internal_np::X, self> Z(const K& k) const    \
-  {                                                                            \
-    return Orientation_named_parameters<K, internal_np::X, self>(k, *this);    \
+#define CGAL_add_named_parameter(X, Y, Z)                                   \
+  template <typename K>                                                     \
+  Orientation_named_parameters<K, internal_np::X, self> Z(const K& k) const \
+  {                                                                         \
+    return Orientation_named_parameters<K, internal_np::X, self>(k, *this); \
   }
 // Later CGAL versions declare some parameters of the list with these flavours
 // (compatibility with older names, parameters held by reference); each one is a
@@ -122,8 +122,7 @@ namespace parameters {
 /// CGAL's: `orientation_parameters().point_map(pm).viewpoints(v)`.
 /// \return an empty chain of named parameters, which holds CGAL's named
 /// parameters and this package's as member functions.
-inline Orientation_named_parameters<bool, internal_np::all_default_t>
-orientation_parameters()
+inline Orientation_named_parameters<bool, internal_np::all_default_t> orientation_parameters()
 {
   return Orientation_named_parameters<bool, internal_np::all_default_t>();
 }
@@ -147,11 +146,11 @@ orientation_parameters(const Named_function_parameters<T, Tag, internal_np::No_p
   return Orientation_named_parameters<T, Tag>(chain.v);
 }
 
-#define CGAL_add_orientation_parameter(X, Z)                                   \
-  template <typename K>                                                        \
-  Orientation_named_parameters<K, internal_np::X> Z(const K& k)                \
-  {                                                                            \
-    return Orientation_named_parameters<K, internal_np::X>(k);                 \
+#define CGAL_add_orientation_parameter(X, Z)                    \
+  template <typename K>                                         \
+  Orientation_named_parameters<K, internal_np::X> Z(const K& k) \
+  {                                                             \
+    return Orientation_named_parameters<K, internal_np::X>(k);  \
   }
 CGAL_add_orientation_parameter(number_of_neighbors_t, number_of_neighbors)
 CGAL_add_orientation_parameter(attraction_weight_t, attraction_weight)

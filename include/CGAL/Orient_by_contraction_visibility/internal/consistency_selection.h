@@ -46,7 +46,8 @@ reliable_edges(const Neighbor_graph& graph, const std::vector<Point>& points, co
         continue;
       const Vector d = points[*j] - points[i];
       const double length = std::sqrt(d.squared_length());
-      if (length > 0. && (std::max)(std::abs(normals[i] * d), std::abs(normals[*j] * d)) < reliable_edge_slope * length)
+      if (length > 0. &&
+          (std::max)(std::abs(normals[i] * d), std::abs(normals[*j] * d)) < reliable_edge_slope * length)
         edges.emplace_back(i, *j);
     }
   return edges;

@@ -19,9 +19,8 @@ namespace internal {
 
 /// The contracted points S; false if the solve failed.
 template <typename Solver>
-bool contract_points(Solver& solver, const std::vector<Point>& points,
-                     double contraction_weight, double attraction_weight,
-                     std::vector<Point>& contracted)
+bool contract_points(Solver& solver, const std::vector<Point>& points, double contraction_weight,
+                     double attraction_weight, std::vector<Point>& contracted)
 {
   const double ratio = attraction_weight / contraction_weight;
   const std::vector<double> diagonal(points.size(), ratio * ratio);

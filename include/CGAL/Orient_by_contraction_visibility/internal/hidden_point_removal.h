@@ -30,8 +30,8 @@ namespace internal {
 /// others. R = (largest |q|) * 10^radius_exponent (gamma). A point at the
 /// viewpoint itself is hidden. Returns false, with every point hidden, when
 /// the hull cannot be built (for example all points at the viewpoint).
-inline bool mark_visible_points(const std::vector<Point>& points, const Point& viewpoint,
-                                double radius_exponent, std::vector<char>& visible)
+inline bool mark_visible_points(const std::vector<Point>& points, const Point& viewpoint, double radius_exponent,
+                                std::vector<char>& visible)
 {
   visible.assign(points.size(), 0);
   double largest = 0.;

@@ -26,8 +26,8 @@ namespace internal {
 inline std::vector<std::size_t> orientation_regions(const Neighbor_graph& graph, const std::vector<Vector>& normals,
                                                     std::size_t& number_of_regions)
 {
-  return label_components(graph, [&](std::size_t i, std::size_t j) { return normals[i] * normals[j] > 0.; },
-                          number_of_regions);
+  return label_components(
+    graph, [&](std::size_t i, std::size_t j) { return normals[i] * normals[j] > 0.; }, number_of_regions);
 }
 
 /// The majority: the points of the largest region of each component (the

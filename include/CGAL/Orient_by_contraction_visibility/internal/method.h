@@ -44,8 +44,8 @@ namespace internal {
 struct Visibility_setup
 {
   std::vector<Point> viewpoints;
-  bool viewpoints_are_scanners = false; // given by the user: they also vote by facing (scanner_votes.h)
-  std::vector<Point> sensors;           // the sensor position of each solved point, or empty
+  bool viewpoints_are_scanners = false;     // given by the user: they also vote by facing (scanner_votes.h)
+  std::vector<Point> sensors;               // the sensor position of each solved point, or empty
   std::vector<std::size_t> viewpoint_group; // for the check of undecided pieces (undecided_pieces.h)
 };
 
@@ -70,8 +70,8 @@ inline Visibility_setup normalized_visibility(const Settings& settings, const No
 template <typename ConcurrencyTag, typename SolverTraits>
 bool orient_normalized(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
                        const Settings& settings, const Visibility_setup& visibility,
-                       const SolverTraits& solver_traits, const Progress& progress,
-                       std::vector<Vector>& oriented, std::vector<int>& votes)
+                       const SolverTraits& solver_traits, const Progress& progress, std::vector<Vector>& oriented,
+                       std::vector<int>& votes)
 {
   const auto report = [&](const char* stage, const std::vector<Point>& where, const std::vector<Vector>& normals) {
     if (settings.observe)
@@ -119,13 +119,13 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   std::optional<Sides_seen> sides_seen;
   if (find_open_pieces)
     sides_seen.emplace(points, input_normals, component, number_of_components, viewpoints);
-  if (!visibility_votes<ConcurrencyTag>(
-        points, contracted, viewpoints, settings.hpr_radius_exponent, sample_share, views_done_after(0), votes,
-        visibility.viewpoint_group, check_undecided ? &group_votes : nullptr,
-        [&](std::size_t view, const std::vector<char>& visible) {
-          if (sides_seen)
-            sides_seen->add_view(view, visible);
-        }))
+  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, settings.hpr_radius_exponent, sample_share,
+                                        views_done_after(0), votes, visibility.viewpoint_group,
+                                        check_undecided ? &group_votes : nullptr,
+                                        [&](std::size_t view, const std::vector<char>& visible) {
+                                          if (sides_seen)
+                                            sides_seen->add_view(view, visible);
+                                        }))
     return false;
   std::vector<int> facing;
   if (visibility.viewpoints_are_scanners &&
@@ -158,8 +158,9 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
   };
   const auto scale_done = [&](std::size_t) { return step_done(); };
-  if (!smooth_votes(solver, domain, side, 1. / sample_share, scales, scale_done,
-                    [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
+  if (!smooth_votes(
+        solver, domain, side, 1. / sample_share, scales, scale_done,
+        [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
     return false;
   if (!open.empty())
     turn_to_convex_side(points, contracted, component, open, oriented);
@@ -203,7 +204,8 @@ bool orient_orientable_points(const Orientable_input& input, const Settings& set
   // Exact duplicates are oriented once, by their first copy.
   std::vector<std::size_t> representative;
   const std::size_t locations = merge_duplicates(input.coordinates, representative);
-  std::vector<std::array<double, 3> > unique_coordinates(locations), unique_sensors(input.sensors.empty() ? 0 : locations);
+  std::vector<std::array<double, 3> > unique_coordinates(locations),
+    unique_sensors(input.sensors.empty() ? 0 : locations);
   std::vector<Vector> unique_normals(locations);
   for (std::size_t i = n; i-- > 0;)
   {
@@ -221,7 +223,8 @@ bool orient_orientable_points(const Orientable_input& input, const Settings& set
   Visibility_setup visibility = normalized_visibility(settings, frame);
 
   // Steps 2-7, on a subset of a large set (solved_subset.h).
-  const std::vector<std::size_t> solved = solved_subset(unique_coordinates, settings.maximum_number_of_solved_points);
+  const std::vector<std::size_t> solved =
+    solved_subset(unique_coordinates, settings.maximum_number_of_solved_points);
   const bool all_solved = solved.size() == locations;
   std::vector<Point> subset_points;
   std::vector<Vector> subset_normals;

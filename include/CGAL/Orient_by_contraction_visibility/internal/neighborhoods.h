@@ -116,8 +116,7 @@ struct Point_index_search
 /// the mean over the points of the mean distance to their k nearest
 /// neighbours. k is clamped to the number of other points.
 template <typename ConcurrencyTag>
-Neighborhoods tangential_neighborhoods(const std::vector<Point>& points,
-                                       const std::vector<Vector>& normals,
+Neighborhoods tangential_neighborhoods(const std::vector<Point>& points, const std::vector<Vector>& normals,
                                        std::size_t k)
 {
   typedef Point_index_search::Point_of_index Point_of_index;

@@ -122,7 +122,8 @@ private:
     for (std::size_t i = 0; i < m_points.size(); ++i)
     {
       const std::size_t c = m_component[i];
-      const Eigen::Vector3d d = Eigen::Vector3d(m_points[i].x(), m_points[i].y(), m_points[i].z()) - sum[c] / count[c];
+      const Eigen::Vector3d d =
+        Eigen::Vector3d(m_points[i].x(), m_points[i].y(), m_points[i].z()) - sum[c] / count[c];
       covariance[c] += d * d.transpose();
     }
     for (std::size_t c = 0; c < number_of_components; ++c)

@@ -83,8 +83,7 @@ void read_sensor(const ViewpointMap& viewpoint_map, const Key& key, std::vector<
 }
 template <typename Key>
 void read_sensor(internal_np::Param_not_found, const Key&, std::vector<std::array<double, 3> >&)
-{
-}
+{}
 
 template <typename PointRange, typename PointMap, typename NormalMap, typename ViewpointMap>
 Orientable_input read_orientable_input(const PointRange& points, const PointMap& point_map,
@@ -115,17 +114,17 @@ void put_confidence(const ConfidenceMap& confidence_map, Key& key, int vote)
 }
 template <typename Key>
 void put_confidence(internal_np::Param_not_found, Key&, int)
-{
-}
+{}
 
 /// Writes the oriented normals (as `GeomTraits::Vector_3`) of the orientable points and
 /// the vote of every point (0 for the others), then moves the points that
 /// could not be oriented to the end, keeping the order of both parts.
 /// Returns the first of them.
 template <typename GeomTraits, typename PointRange, typename PointMap, typename NormalMap, typename ConfidenceMap>
-typename PointRange::iterator write_oriented(PointRange& points, const PointMap& point_map, const NormalMap& normal_map,
-                                             const ConfidenceMap& confidence_map, const Orientable_input& input,
-                                             const std::vector<Vector>& oriented, const std::vector<int>& votes)
+typename PointRange::iterator write_oriented(PointRange& points, const PointMap& point_map,
+                                             const NormalMap& normal_map, const ConfidenceMap& confidence_map,
+                                             const Orientable_input& input, const std::vector<Vector>& oriented,
+                                             const std::vector<int>& votes)
 {
   typedef typename GeomTraits::FT FT;
   typedef typename GeomTraits::Vector_3 Vector_3;

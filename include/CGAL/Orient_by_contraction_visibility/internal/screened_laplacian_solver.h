@@ -57,20 +57,25 @@ std::vector<Point_or_vector> from_rows(const Eigen::MatrixX3d& rows)
 }
 
 template <typename T>
-struct Is_eigen_solver_traits : std::false_type {};
+struct Is_eigen_solver_traits : std::false_type
+{};
 template <typename EigenSolver>
-struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::true_type {};
+struct Is_eigen_solver_traits<CGAL::Eigen_solver_traits<EigenSolver> > : std::true_type
+{};
 
 /// Eigen's iterative solvers (ConjugateGradient, ...) start from a guess.
 template <typename EigenSolver>
-struct Is_iterative_solver : std::is_base_of<Eigen::IterativeSolverBase<EigenSolver>, EigenSolver> {};
+struct Is_iterative_solver : std::is_base_of<Eigen::IterativeSolverBase<EigenSolver>, EigenSolver>
+{};
 
 /// Eigen's ConjugateGradient on the full symmetric matrix (Lower | Upper).
 template <typename EigenSolver>
-struct Is_full_conjugate_gradient : std::false_type {};
+struct Is_full_conjugate_gradient : std::false_type
+{};
 template <typename Matrix, typename Preconditioner>
 struct Is_full_conjugate_gradient<Eigen::ConjugateGradient<Matrix, Eigen::Lower | Eigen::Upper, Preconditioner> >
-  : std::true_type {};
+  : std::true_type
+{};
 
 /// Eigen's SimplicialLDLT that also tells, once the pattern is analysed and
 /// before any numeric work, how many non-zeros its factor will have.
@@ -265,7 +270,8 @@ private:
 };
 
 /// The `sparse_linear_solver` named parameter left unset.
-struct Default_sparse_linear_solver {};
+struct Default_sparse_linear_solver
+{};
 
 /// The default: Eigen's SimplicialLDLT while its factor has at most
 /// `maximum_factor_fill` non-zeros per row, else conjugate gradients with an

@@ -116,13 +116,12 @@ inline std::string settings_error(const Settings& s)
 
 template <typename T, typename = void>
 struct is_range : std::false_type
-{
-};
+{};
 template <typename T>
-struct is_range<T, std::void_t<decltype(std::begin(std::declval<const T&>())),
-                               decltype(std::end(std::declval<const T&>()))> > : std::true_type
-{
-};
+struct is_range<
+  T, std::void_t<decltype(std::begin(std::declval<const T&>())), decltype(std::end(std::declval<const T&>()))> >
+  : std::true_type
+{};
 
 /// A count parameter (its type checked by the caller); a negative value is an error, not a huge count.
 template <typename Count>
@@ -167,23 +166,25 @@ Settings read_settings(const NamedParameters& np)
   using parameters::get_parameter;
   using parameters::is_default_parameter;
   Settings s;
-  const auto k = choose_parameter(get_parameter(np, internal_np::number_of_neighbors), Defaults::number_of_neighbors);
+  const auto k =
+    choose_parameter(get_parameter(np, internal_np::number_of_neighbors), Defaults::number_of_neighbors);
   static_assert(std::is_integral<decltype(k)>::value, "number_of_neighbors is an integer");
   s.number_of_neighbors = read_count(k, "number_of_neighbors");
   s.attraction_weight = choose_parameter(get_parameter(np, internal_np::attraction_weight), s.attraction_weight);
   if (!is_default_parameter<NamedParameters, internal_np::contraction_weight_t>::value)
     s.contraction_weight = choose_parameter(get_parameter(np, internal_np::contraction_weight), 1.);
-  s.hpr_radius_exponent = choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent), s.hpr_radius_exponent);
+  s.hpr_radius_exponent =
+    choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent), s.hpr_radius_exponent);
   s.viewpoints = read_viewpoints(get_parameter(np, internal_np::viewpoints));
   const auto viewcube = choose_parameter(get_parameter(np, internal_np::number_of_viewcube_viewpoints),
                                          Defaults::number_of_viewcube_viewpoints);
   static_assert(std::is_integral<decltype(viewcube)>::value, "number_of_viewcube_viewpoints is an integer");
   s.number_of_viewcube_viewpoints = std::size_t(viewcube); // a negative count fails the check below
-  s.viewpoint_agreement_threshold = choose_parameter(get_parameter(np, internal_np::viewpoint_agreement_threshold),
-                                                     s.viewpoint_agreement_threshold);
+  s.viewpoint_agreement_threshold =
+    choose_parameter(get_parameter(np, internal_np::viewpoint_agreement_threshold), s.viewpoint_agreement_threshold);
   s.view_sample_share = choose_parameter(get_parameter(np, internal_np::view_sample_share), s.view_sample_share);
-  s.confidence_weight_scales = read_scales(
-    choose_parameter(get_parameter(np, internal_np::confidence_weight_scales), Defaults::confidence_weight_scales()));
+  s.confidence_weight_scales = read_scales(choose_parameter(get_parameter(np, internal_np::confidence_weight_scales),
+                                                            Defaults::confidence_weight_scales()));
   const auto solved = choose_parameter(get_parameter(np, internal_np::maximum_number_of_solved_points),
                                        Defaults::maximum_number_of_solved_points);
   static_assert(std::is_integral<decltype(solved)>::value, "maximum_number_of_solved_points is an integer");

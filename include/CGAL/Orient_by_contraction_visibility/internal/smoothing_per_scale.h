@@ -84,7 +84,8 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
                               majority_smoothed))
       majority_smoothed = consistent;
     const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
-    const std::vector<std::size_t> count = disagreements(domain.must_agree, candidate, component, number_of_components);
+    const std::vector<std::size_t> count =
+      disagreements(domain.must_agree, candidate, component, number_of_components);
     for (std::size_t i = 0; i < input_normals.size(); ++i)
       if (count[component[i]] < fewest_disagreements[component[i]])
         oriented[i] = candidate[i];

@@ -79,10 +79,10 @@ inline void orient_piece_by_spanning_tree(const std::vector<Point>& points, cons
   tree_points.reserve(piece.size());
   for (std::size_t i : piece)
     tree_points.emplace_back(points[i], input_normals[i], i);
-  const auto first_unreached = CGAL::mst_orient_normals(
-    tree_points, spanning_tree_neighbors,
-    CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Indexed_point>())
-      .normal_map(CGAL::Nth_of_tuple_property_map<1, Indexed_point>()));
+  const auto first_unreached =
+    CGAL::mst_orient_normals(tree_points, spanning_tree_neighbors,
+                             CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Indexed_point>())
+                               .normal_map(CGAL::Nth_of_tuple_property_map<1, Indexed_point>()));
   std::size_t agree = 0;
   for (auto p = tree_points.begin(); p != first_unreached; ++p)
     agree += std::get<1>(*p) * oriented[std::get<2>(*p)] > 0.;

@@ -32,8 +32,8 @@ inline std::size_t merge_duplicates(const std::vector<std::array<double, 3> >& c
                    [&](std::size_t a, std::size_t b) { return coordinates[a] < coordinates[b]; });
   std::vector<std::size_t> first_copy(n);
   for (std::size_t k = 0; k < n; ++k)
-    first_copy[order[k]] = (k > 0 && coordinates[order[k]] == coordinates[order[k - 1]])
-                             ? first_copy[order[k - 1]] : order[k];
+    first_copy[order[k]] =
+      (k > 0 && coordinates[order[k]] == coordinates[order[k - 1]]) ? first_copy[order[k - 1]] : order[k];
   representative.assign(n, 0);
   std::size_t locations = 0;
   for (std::size_t i = 0; i < n; ++i)

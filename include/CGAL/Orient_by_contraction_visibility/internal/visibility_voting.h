@@ -114,8 +114,7 @@ bool views_in_rounds(std::size_t number_of_views, const Mark& mark, const Count&
                      const std::function<bool(std::size_t)>& views_done)
 {
   const bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
-  const std::size_t round_size =
-    parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : 1;
+  const std::size_t round_size = parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : 1;
   std::vector<std::vector<char> > visible(round_size);
   for (std::size_t first = 0; first < number_of_views; first += round_size)
   {

@@ -107,10 +107,9 @@ namespace CGAL {
                              each point that one of them sees (hidden point removal of the points
                              alone) also votes for the side of its normal that faces it, as much
                              as all the viewpoints agreeing. The facing votes decide open sheets,
-                             which have no inside (an airborne scan: one position above it gives
-                             98.6 % of CGAL's `b9_training.ply` up, against 39.6 % with the
-                             viewcube). Give only positions the points were seen from: a viewpoint
-                             behind a one-sided scan votes for its back}
+                             which have no inside (doc/tuning.md, "Scanner positions"). Give only
+                             positions the points were seen from: a viewpoint behind a one-sided
+                             scan votes for its back}
        \cgalParamType{a range of points with `x()`, `y()`, `z()`, not empty, finite}
        \cgalParamDefault{the viewcube of `number_of_viewcube_viewpoints`, which does not vote by facing}
      \cgalParamNEnd
@@ -143,11 +142,9 @@ namespace CGAL {
                              removal of each viewpoint sees: each view takes its own sample, drawn
                              by a hash of the coordinates (so independent of the range's order),
                              and the votes are scaled by the inverse share in the smoothing
-                             weights. The convex hulls shrink in proportion, but over 16 CGAL
-                             meshes (30,000 points, a third of them per view) the whole call got
-                             only 15-25 % faster, and single cases lost up to 4.5 points clean
-                             and 19 points under noise (doc/tuning.md, "Samples of the views"):
-                             keep 1 unless the input is clean and time matters. Above 10,000
+                             weights. The convex hulls shrink in proportion, but the whole call
+                             gains little and noisy input loses accuracy (doc/tuning.md, "Samples
+                             of the views"): keep 1 unless the input is clean and time matters. Above 10,000
                              points the result then depends on the exact coordinates (a
                              translation may change a few signs)}
        \cgalParamType{`double` in (0, 1]}
@@ -178,10 +175,9 @@ namespace CGAL {
                              share of its points is oriented by `mst_orient_normals()` over 18
                              neighbours instead, keeping that function's sign unless the visibility
                              result disagrees with it on more than two thirds of the points the tree
-                             reaches (points it does not reach keep the visibility result). For open
-                             sheets, which have no inside: with 0.8, 10 of the 19 cases more than
-                             half a point below `mst_orient_normals()` among 150 measured on CGAL's
-                             meshes were lifted to it (doc/tuning.md). Each group goes through both
+                             reaches (points it does not reach keep the visibility result). Meant for
+                             open sheets, which have no inside (doc/tuning.md, "Pieces the viewpoints
+                             do not decide"). Each group goes through both
                              smoothings for every confidence weight scale (four more sparse solves
                              per scale): up to twice the time on noisy input. Order a given range so
                              that its even and its odd positions each surround the shape (the

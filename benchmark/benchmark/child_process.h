@@ -62,18 +62,6 @@ struct Exchange
   std::size_t count = 0;
 };
 
-// Reads a "Name:   value kB" line of /proc/meminfo; -1 if absent.
-inline long meminfo_kb(const char* name)
-{
-  std::ifstream in("/proc/meminfo");
-  std::string line;
-  const std::string key = std::string(name) + ":";
-  while (std::getline(in, line))
-    if (line.compare(0, key.size(), key) == 0)
-      return std::atol(line.c_str() + key.size());
-  return -1;
-}
-
 // Writes points and normals as: count, then x y z nx ny nz doubles per point.
 inline bool write_input(const std::string& path, const std::vector<Point_3>& points,
                         const std::vector<Vector_3>& normals)
@@ -263,7 +251,7 @@ inline Child_result run_child(Exchange& exchange, const std::string& task, const
   }
   // A child may not use more than the memory available now: a 10M-point run fails cleanly
   // (bad_alloc) instead of waking the OOM killer on a machine shared with others.
-  const long available_kb = meminfo_kb("MemAvailable");
+  const long available_kb = peak_memory::proc_kb("/proc/meminfo", "MemAvailable");
   std::cout.flush();
   std::cerr.flush();
   const pid_t pid = fork();

@@ -15,10 +15,10 @@
 
 namespace peak_memory {
 
-/// A "Name:   value kB" line of /proc/self/status; -1 if absent.
-inline long proc_status_kb(const char* name)
+/// A "Name:   value kB" line of a /proc file (/proc/self/status, /proc/meminfo); -1 if absent.
+inline long proc_kb(const char* file, const char* name)
 {
-  std::ifstream in("/proc/self/status");
+  std::ifstream in(file);
   std::string line;
   const std::string key = std::string(name) + ":";
   while (std::getline(in, line))
@@ -35,13 +35,13 @@ inline long start()
   std::ofstream clear("/proc/self/clear_refs");
   clear << "5";
   clear.close();
-  return clear ? proc_status_kb("VmRSS") : -1;
+  return clear ? proc_kb("/proc/self/status", "VmRSS") : -1;
 }
 
 /// The extra peak resident memory in kB since start() returned `base_kb`.
 inline long extra_kb(long base_kb)
 {
-  const long peak_kb = proc_status_kb("VmHWM");
+  const long peak_kb = proc_kb("/proc/self/status", "VmHWM");
   return peak_kb > base_kb ? peak_kb - base_kb : 0;
 }
 

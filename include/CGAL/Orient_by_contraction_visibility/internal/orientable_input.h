@@ -69,7 +69,6 @@ bool is_orientable(const PointLike& p, const VectorLike& n)
 struct Orientable_input
 {
   std::vector<char> orientable; // per element of the range
-  std::size_t number_of_unorientable = 0;
   std::vector<std::array<double, 3> > coordinates;
   std::vector<Vector> normals;                 // at unit length
   std::vector<std::array<double, 3> > sensors; // empty without a viewpoint_map
@@ -96,10 +95,7 @@ Orientable_input read_orientable_input(const PointRange& points, const PointMap&
     Vector unit;
     input.orientable.push_back(orientable_normal(p, get(normal_map, element), unit));
     if (!input.orientable.back())
-    {
-      ++input.number_of_unorientable;
       continue;
-    }
     input.coordinates.push_back(coordinates(p));
     input.normals.push_back(unit);
     read_sensor(viewpoint_map, element, input.sensors);
@@ -140,7 +136,7 @@ typename PointRange::iterator write_oriented(PointRange& points, const PointMap&
     put_confidence(confidence_map, element, orientable ? votes[next] : 0);
     next += orientable;
   }
-  if (input.number_of_unorientable == 0)
+  if (input.coordinates.size() == input.orientable.size()) // every point oriented
     return points.end();
   // The normals written are orientable and the others untouched: the test gives the same answer again.
   return std::stable_partition(points.begin(), points.end(), [&](const auto& element) {

@@ -6,8 +6,7 @@
 // sign its nearest solved points agree on. The method's cost grows faster
 // than linearly (the convex hulls of 2n flipped points from 14 viewpoints,
 // five sparse solves); carrying signs costs one k-nearest-neighbour
-// query per point. On armadillo at 1M points the subset of 100K loses
-// nothing measurable against solving all of them (see the README's scale table).
+// query per point. Figures: doc/tuning.md, "Solved subset".
 //
 // The subset is chosen by a hash of each point's coordinates, so it does not
 // depend on the order of the range, and a sample of a scan keeps its density.
@@ -64,10 +63,8 @@ inline std::vector<std::size_t> solved_subset(const std::vector<std::array<doubl
 /// points, keeps the k/2 of smallest tangential-favoured distance D (eq. 3,
 /// which drops a nearby sheet as the method's neighbourhoods do), and takes
 /// the sign of the sum of its normal's dot products with theirs, each weighted
-/// by 1 - D; its vote is the one of the nearest of them by eq. 3. On a plate
-/// whose sheets are as far apart as the solved points (test_smoothing_stages.cpp), k
-/// candidates instead of 2k orient 96.9 % of the sheets' points right, and
-/// 99.2 % without the weights; 2k with the weights, 100 %. Points are
+/// by 1 - D; its vote is the one of the nearest of them by eq. 3 (why 2k and
+/// the weights: doc/tuning.md, "Solved subset"). Points are
 /// processed in chunks, and `chunk_done(share done)` is called on the calling
 /// thread after each; when it returns false, carrying stops and false is
 /// returned.

@@ -55,9 +55,8 @@ struct Neighborhoods
 };
 
 /// Mean over the graph's edges of |n_i . (x_j - x_i)| / |x_j - x_i|: how far
-/// the edges leave the tangent planes. 50K points sampled on CGAL's meshes,
-/// PCA k = 18 normals: 0.03-0.12 clean, 0.15-0.33 at 0.2 % noise, above 0.23
-/// from 0.5 % noise on.
+/// the edges leave the tangent planes: it grows with noise (figures in
+/// doc/tuning.md, "Sparse solver").
 inline double mean_edge_slope(const Neighbor_graph& graph, const std::vector<Point>& points,
                               const std::vector<Vector>& normals)
 {

@@ -136,6 +136,24 @@ TEST(MajorityRegions, TheFixedMajorityIsTheLimitOfLargeConfidences)
   EXPECT_LT(previous_gap, 1e-6);
 }
 
+TEST(ConsistencySelection, APointAgainstItsFacingVoteIsADisagreement)
+{
+  // Two pieces; the facing votes: point 0 for its input side, 1 against it, 2 and 3 none.
+  const std::vector<Vector> input = {Vector(0, 0, 1), Vector(0, 0, 1), Vector(0, 0, 1), Vector(1, 0, 0)};
+  const std::vector<double> facing = {2., -0.5, 0., 0.};
+  const std::vector<std::size_t> component = {0, 0, 1, 1};
+  std::vector<std::size_t> count(2, 0);
+  internal::add_facing_contradictions(facing, input, input, component, count);
+  EXPECT_EQ(count, (std::vector<std::size_t>{1, 0})) << "point 1 keeps the side its vote is against";
+  const std::vector<Vector> flipped = {-input[0], -input[1], -input[2], -input[3]};
+  count.assign(2, 0);
+  internal::add_facing_contradictions(facing, input, flipped, component, count);
+  EXPECT_EQ(count, (std::vector<std::size_t>{1, 0})) << "point 0 is turned against its vote";
+  count.assign(2, 7);
+  internal::add_facing_contradictions(std::vector<double>(), input, flipped, component, count);
+  EXPECT_EQ(count, (std::vector<std::size_t>{7, 7})) << "no facing votes, nothing added";
+}
+
 TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)
 {
   const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 9);

@@ -310,8 +310,9 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
     Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
     std::vector<Vector> oriented;
     std::size_t scales_done = 0;
-    const internal::Smoothing_domain domain{s.neighborhoods.graph, component, number_of_components, must_agree,
-                                            s.normals};
+    const std::vector<double> no_facing_votes;
+    const internal::Smoothing_domain domain{
+      s.neighborhoods.graph, component, number_of_components, must_agree, s.normals, no_facing_votes};
     EXPECT_TRUE(internal::smooth_votes(
       counting, domain, internal::side_votes(s.normals, points, contracted, votes), 1., scales,
       [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));

@@ -12,8 +12,13 @@
 // link opposite sheets (strong weights keep the votes in charge). Each
 // candidate orientation is scored by its disagreements on reliable edges:
 // pairs of neighbours whose input normals are nearly parallel and whose edge
-// lies in both tangent planes, so that their orientations must agree. The
-// candidate with the fewest disagreements wins, piece by piece.
+// lies in both tangent planes, so that their orientations must agree. Where
+// facing votes say which side is seen (scanner positions, sensors, open
+// pieces), a point oriented against them is a disagreement too: reliable
+// edges do not cross the creases where the patches of a scene meet (a roof,
+// its walls, the ground), so they cannot tell a scene with its ground turned
+// down from a right one, and the scanner can. The candidate with the fewest
+// disagreements wins, piece by piece.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_CONSISTENCY_SELECTION_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_CONSISTENCY_SELECTION_H
@@ -64,6 +69,19 @@ inline std::vector<std::size_t> disagreements(const std::vector<std::pair<std::s
     if (oriented[e.first] * oriented[e.second] < 0.)
       ++count[component[e.first]];
   return count;
+}
+
+/// Adds to `count` the points of each component whose orientation in
+/// `oriented` contradicts their facing vote: `facing[i]` > 0 for the side of
+/// the input normal, < 0 for the other side, 0 where no facing vote was
+/// cast; `facing` may be empty.
+inline void add_facing_contradictions(const std::vector<double>& facing, const std::vector<Vector>& input_normals,
+                                      const std::vector<Vector>& oriented, const std::vector<std::size_t>& component,
+                                      std::vector<std::size_t>& count)
+{
+  for (std::size_t i = 0; i < facing.size(); ++i)
+    if (facing[i] != 0. && (oriented[i] * input_normals[i] < 0.) == (facing[i] > 0.))
+      ++count[component[i]];
 }
 
 } // namespace internal

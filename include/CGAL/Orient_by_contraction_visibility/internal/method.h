@@ -149,7 +149,13 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
   const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
     reliable_edges(neighborhoods.graph, points, input_normals);
-  const Smoothing_domain domain{neighborhoods.graph, component, number_of_components, must_agree, input_normals};
+  // The side the facing votes alone give each point: a result against them counts as a disagreement.
+  std::vector<double> facing_side_of_point(points.size(), 0.);
+  add_facing_votes(input_normals, points, facing, visibility.sensors, 1., facing_side_of_point);
+  if (!open.empty())
+    sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
+  const Smoothing_domain domain{neighborhoods.graph, component,     number_of_components,
+                                must_agree,          input_normals, facing_side_of_point};
   const std::vector<double>& scales = settings.confidence_weight_scales;
   // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
   const std::size_t steps = scales.size() * (check_undecided ? 3 : 1) + (check_undecided ? 1 : 0);

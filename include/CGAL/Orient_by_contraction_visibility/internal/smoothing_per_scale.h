@@ -25,7 +25,8 @@ namespace Orient_by_contraction_visibility {
 namespace internal {
 
 /// What every smoothing of a set of votes shares: the neighbour graph, its
-/// connected pieces, the edges whose normals must agree, the input normals.
+/// connected pieces, the edges whose normals must agree, the input normals,
+/// and the side the facing votes give each point (add_facing_contradictions()).
 struct Smoothing_domain
 {
   const Neighbor_graph& graph;
@@ -33,6 +34,7 @@ struct Smoothing_domain
   std::size_t number_of_components;
   const std::vector<std::pair<std::size_t, std::size_t> >& must_agree;
   const std::vector<Vector>& input_normals;
+  const std::vector<double>& facing;
 };
 
 /// Steps 6-7 from the side votes (visibility_voting.h), each standing for
@@ -84,8 +86,8 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
                               majority_smoothed))
       majority_smoothed = consistent;
     const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
-    const std::vector<std::size_t> count =
-      disagreements(domain.must_agree, candidate, component, number_of_components);
+    std::vector<std::size_t> count = disagreements(domain.must_agree, candidate, component, number_of_components);
+    add_facing_contradictions(domain.facing, input_normals, candidate, component, count);
     for (std::size_t i = 0; i < input_normals.size(); ++i)
       if (count[component[i]] < fewest_disagreements[component[i]])
         oriented[i] = candidate[i];

@@ -7,6 +7,7 @@ set(examples
   orient_and_reconstruct_example
   compare_with_mst_example
   custom_property_maps_example
+  orient_scan_from_scanner_example
 )
 
 foreach(example IN LISTS examples)

@@ -18,7 +18,9 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
       orient_normals_example.default orient_normals_example.kitten orient_normals_example.missing_input
       orient_point_set_3_example.default orient_point_set_3_example.kitten
       orient_and_reconstruct_example.default orient_and_reconstruct_example.sphere
-      compare_with_mst_example.default compare_with_mst_example.sphere)
+      compare_with_mst_example.default compare_with_mst_example.sphere
+      orient_scan_from_scanner_example.default orient_scan_from_scanner_example.below
+      orient_scan_from_scanner_example.bad_position)
   else()
     message(STATUS "CGAL data not found: only custom_property_maps_example is tested")
   endif()
@@ -73,6 +75,7 @@ endfunction()
 
 set(sphere "${DATA}/sphere_1k.xyz") # 1050 points
 set(kitten "${DATA}/kitten.xyz")    # 5210 points
+set(b9 "${DATA}/b9_training.ply")   # 22300 points, airborne LIDAR
 
 if(CASE STREQUAL "orient_normals_example.default")
   # No argument: CGAL::data_file_path("points_3/sphere_1k.xyz"), written to
@@ -152,6 +155,32 @@ elseif(CASE MATCHES "^compare_with_mst_example\\.")
   math(EXPR at_most "${count} / 100")
   if(CMAKE_MATCH_1 GREATER at_most)
     message(FATAL_ERROR "the orienters disagree on ${CMAKE_MATCH_1} points, more than 1 %")
+  endif()
+
+elseif(CASE STREQUAL "orient_scan_from_scanner_example.default")
+  # CGAL::data_file_path("points_3/b9_training.ply"), the scanner above it:
+  # 98.22 % of the normals come out up (walls and a few trees aside).
+  example_ok(EXPECT "Read 22300 points\n" "Scanner at 596694 243676 170.255\n" "22300 points oriented, 0 unoriented\n"
+                    "Wrote oriented_scan.ply\n")
+  string(REGEX MATCH "([0-9]+) of 22300 normals point up" _ "${out}")
+  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 LESS 21185)
+    message(FATAL_ERROR "'${CMAKE_MATCH_1}' of 22300 normals up, fewer than 95 %")
+  endif()
+  check(points "${WORK}/oriented_scan.ply" 22300 --min-up 0.95)
+
+elseif(CASE STREQUAL "orient_scan_from_scanner_example.below")
+  # The scanner's position is read in the scan's coordinates: 73 m below the
+  # ground it turns the scan down (13.9 % of the normals up).
+  example_ok(ARGS "${b9}" "${WORK}/below.ply" 596694 243676 0 EXPECT "Scanner at 596694 243676 0\n")
+  string(REGEX MATCH "([0-9]+) of 22300 normals point up" _ "${out}")
+  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 4460)
+    message(FATAL_ERROR "'${CMAKE_MATCH_1}' of 22300 normals up with the scanner below, more than 20 %")
+  endif()
+
+elseif(CASE STREQUAL "orient_scan_from_scanner_example.bad_position")
+  run_example("${b9}" "${WORK}/out.ply" 596694 north 0)
+  if(rc EQUAL 0 OR NOT err MATCHES "Error: the scanner position must be three numbers\n" OR EXISTS "${WORK}/out.ply")
+    message(FATAL_ERROR "expected a failure naming the scanner position and no output")
   endif()
 
 elseif(CASE STREQUAL "custom_property_maps_example.default")

@@ -2,11 +2,12 @@
 // Test checker of the *_example programs: reads what an example wrote and
 // checks it. Prints one line; exit status 0 when every check holds.
 //
-//   examples_check points FILE COUNT [--min-outward F] [--confidence VOTED]
+//   examples_check points FILE COUNT [--min-outward F] [--min-up U] [--confidence VOTED]
 //     FILE (any format CGAL::IO::read_point_set reads) holds COUNT points
 //     with finite coordinates and unit normals; at least a fraction F
 //     (default 0: not checked) of the normals point away from the centre of
-//     the bounding box. With --confidence, FILE has the int property
+//     the bounding box, at least a fraction U (default 0) of them up (z > 0).
+//     With --confidence, FILE has the int property
 //     "confidence" and exactly VOTED points have a non-zero one.
 //   examples_check mesh MESH POINTS [--faces N] [--min-faces N] [--max-distance D]
 //     MESH is a valid closed triangle mesh, outward oriented, with exactly N
@@ -55,16 +56,18 @@ double diagonal(const CGAL::Bbox_3& b)
 int check_points(int argc, char** argv)
 {
   if (argc < 4)
-    return fail("usage: points FILE COUNT [--min-outward F] [--confidence VOTED]");
+    return fail("usage: points FILE COUNT [--min-outward F] [--min-up U] [--confidence VOTED]");
   const std::string file = argv[2];
   const long count = std::atol(argv[3]);
-  double min_outward = 0.;
+  double min_outward = 0., min_up = 0.;
   long voted_expected = -1;
   for (int i = 4; i < argc; ++i)
   {
     const std::string a = argv[i];
     if (a == "--min-outward" && i + 1 < argc)
       min_outward = std::atof(argv[++i]);
+    else if (a == "--min-up" && i + 1 < argc)
+      min_up = std::atof(argv[++i]);
     else if (a == "--confidence" && i + 1 < argc)
       voted_expected = std::atol(argv[++i]);
     else
@@ -85,17 +88,21 @@ int check_points(int argc, char** argv)
     box += points.point(i).bbox();
   }
   const Point centre((box.xmin() + box.xmax()) / 2, (box.ymin() + box.ymax()) / 2, (box.zmin() + box.zmax()) / 2);
-  std::size_t outward = 0;
+  std::size_t outward = 0, up = 0;
   for (Point_set::Index i : points)
   {
     const Vector& n = points.normal(i);
     if (!(std::abs(n.squared_length() - 1.) < 1e-6))
       return fail("a normal of squared length " + std::to_string(n.squared_length()));
     outward += n * (points.point(i) - centre) > 0. ? 1 : 0;
+    up += n.z() > 0. ? 1 : 0;
   }
   const double outward_share = points.empty() ? 1. : double(outward) / double(points.size());
   if (outward_share < min_outward)
     return fail("outward share " + std::to_string(outward_share) + " below " + std::to_string(min_outward));
+  const double up_share = points.empty() ? 1. : double(up) / double(points.size());
+  if (up_share < min_up)
+    return fail("share of normals up " + std::to_string(up_share) + " below " + std::to_string(min_up));
   std::string votes;
   if (voted_expected >= 0)
   {

@@ -159,22 +159,22 @@ elseif(CASE MATCHES "^compare_with_mst_example\\.")
 
 elseif(CASE STREQUAL "orient_scan_from_scanner_example.default")
   # CGAL::data_file_path("points_3/b9_training.ply"), the scanner above it:
-  # 98.22 % of the normals come out up (walls and a few trees aside).
+  # 99.21 % of the normals come out up (walls and a few trees aside).
   example_ok(EXPECT "Read 22300 points\n" "Scanner at 596694 243676 170.255\n" "22300 points oriented, 0 unoriented\n"
                     "Wrote oriented_scan.ply\n")
   string(REGEX MATCH "([0-9]+) of 22300 normals point up" _ "${out}")
-  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 LESS 21185)
-    message(FATAL_ERROR "'${CMAKE_MATCH_1}' of 22300 normals up, fewer than 95 %")
+  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 LESS 21631)
+    message(FATAL_ERROR "'${CMAKE_MATCH_1}' of 22300 normals up, fewer than 97 %")
   endif()
-  check(points "${WORK}/oriented_scan.ply" 22300 --min-up 0.95)
+  check(points "${WORK}/oriented_scan.ply" 22300 --min-up 0.97)
 
 elseif(CASE STREQUAL "orient_scan_from_scanner_example.below")
   # The scanner's position is read in the scan's coordinates: 73 m below the
-  # ground it turns the scan down (13.9 % of the normals up).
+  # ground it turns the scan down (2.87 % of the normals up).
   example_ok(ARGS "${b9}" "${WORK}/below.ply" 596694 243676 0 EXPECT "Scanner at 596694 243676 0\n")
   string(REGEX MATCH "([0-9]+) of 22300 normals point up" _ "${out}")
-  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 4460)
-    message(FATAL_ERROR "'${CMAKE_MATCH_1}' of 22300 normals up with the scanner below, more than 20 %")
+  if(NOT CMAKE_MATCH_1 OR CMAKE_MATCH_1 GREATER 2230)
+    message(FATAL_ERROR "'${CMAKE_MATCH_1}' of 22300 normals up with the scanner below, more than 10 %")
   endif()
 
 elseif(CASE STREQUAL "orient_scan_from_scanner_example.bad_position")

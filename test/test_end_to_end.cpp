@@ -231,20 +231,21 @@ TEST(OpenScans, AnAirborneScanComesOutUpFromItsScannerAboveIt)
 {
   // CGAL's airborne LIDAR scan b9_training.ply (22,300 points: ground, roofs, a few walls) with
   // jet normals, as CGAL's pipeline estimates them; the scanner somewhere above the scene, in the
-  // scan's coordinates. The roofs and the ground meet only across walls, where no reliable edge
-  // says how their sides must agree: without the scanner's facing votes in the choice among the
-  // results, the ground came out down from 150 m (38.58 % up).
+  // scan's coordinates. Before the facing votes took part in the choice among the results and
+  // took gamma 2, the ground came out down from 150 m (38.58 % up) and partly from 250 m (92.66 %):
+  // the roofs and the ground meet only across walls, where no reliable edge says how their sides
+  // must agree, and with gamma 1 the scanner saw too little of the ground.
   CGAL::Point_set_3<Point_3> scan;
   ASSERT_TRUE(CGAL::IO::read_point_set(std::string(CGAL_DATA_DIR) + "/points_3/b9_training.ply", scan));
   const std::vector<Point_3> points(scan.points().begin(), scan.points().end());
   const std::vector<Vector_3> normals = ground_truth::jet_normals(points, 18);
   const std::vector<Vector_3> up(points.size(), Vector_3(0, 0, 1));
-  for (double height : {150., 170., 200., 300.})
+  for (double height : {120., 150., 250., 400., 1000.})
   {
     const std::vector<Point_3> scanner = {Point_3(596694, 243676, height)};
     const std::vector<Vector_3> oriented =
       orienters::contraction_visibility(points, normals, nullptr, CGAL::parameters::viewpoints(scanner));
-    EXPECT_GE(ground_truth::outward_share(oriented, up), 0.95) << "scanner at height " << height;
+    EXPECT_GE(ground_truth::outward_share(oriented, up), 0.98) << "scanner at height " << height;
   }
 }
 

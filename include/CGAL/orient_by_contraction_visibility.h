@@ -131,9 +131,10 @@ namespace CGAL {
        \cgalParamDefault{none}
      \cgalParamNEnd
      \cgalParamNBegin{hpr_radius_exponent}
-       \cgalParamDescription{gamma of the hidden point removal: the flipping sphere's radius is
-                             the largest distance to the viewpoint times 10^gamma; larger values
-                             see more points, including some that are hidden}
+       \cgalParamDescription{gamma of the hidden point removal of the paper's votes: the
+                             flipping sphere's radius is the largest distance to the viewpoint
+                             times 10^gamma; larger values see more points, including some that
+                             are hidden. The facing votes of given `viewpoints` use gamma = 2}
        \cgalParamType{`double`, positive and finite (the sphere must enclose the points)}
        \cgalParamDefault{1}
      \cgalParamNEnd

@@ -129,7 +129,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return false;
   std::vector<int> facing;
   if (visibility.viewpoints_are_scanners &&
-      !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, settings.hpr_radius_exponent,
+      !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, Defaults::facing_radius_exponent,
                                     views_done_after(viewpoints.size()), facing))
     return false;
   // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.

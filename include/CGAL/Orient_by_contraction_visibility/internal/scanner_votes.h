@@ -9,7 +9,10 @@
 // sheets, where the contraction moves a point within its sheet and the
 // visibility of the input and contracted points (the paper's votes) says
 // nothing. They are added to the paper's votes, in the same units (side votes
-// below), each counting as much as all the viewpoints agreeing.
+// below), each counting as much as all the viewpoints agreeing. Their hidden
+// point removal takes a larger sphere than the paper's votes (gamma 2, not 1):
+// it must tell what the scanner sees, not input from contracted points, and
+// with gamma 1 a scanner far above a terrain sees too few of its points.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCANNER_VOTES_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCANNER_VOTES_H

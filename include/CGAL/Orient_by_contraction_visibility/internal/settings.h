@@ -33,6 +33,8 @@ struct Defaults
   static constexpr double attraction_weight = 2.;        // W_H, Section 3.1
   static constexpr double contraction_factor = 1. / 5.;  // W_L = 1 / (5 E), Section 3.1
   static constexpr double hpr_radius_exponent = 1.;      // gamma, "gamma of hidden point removal"
+  /// gamma of the scanners' facing votes; "Scanner positions".
+  static constexpr double facing_radius_exponent = 2.;
   /// {1} is the paper's formulation; "Weight of the votes in eq. 4".
   static std::vector<double> confidence_weight_scales() { return {1., 0.01}; }
   /// "Solved subset (`maximum_number_of_solved_points`)".

@@ -135,11 +135,17 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
   const double facing_weight = double(viewpoints.size()) * sample_share;
   const std::vector<char> open = sides_seen ? sides_seen->open_pieces() : std::vector<char>();
+  // The side the facing votes alone give each point (scanners, sensors, the upper views of an open
+  // piece): added to the paper's votes, or replacing them on an open piece, and a result against it
+  // counts as a disagreement (consistency_selection.h).
+  std::vector<double> facing_side_of_point(points.size(), 0.);
+  add_facing_votes(input_normals, points, facing, visibility.sensors, 1., facing_side_of_point);
+  if (!open.empty())
+    sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
   const auto with_facing = [&](const std::vector<int>& contraction_votes) {
     std::vector<double> side = side_votes(input_normals, points, contracted, contraction_votes);
-    add_facing_votes(input_normals, points, facing, visibility.sensors, facing_weight, side);
-    if (!open.empty())
-      sides_seen->vote_from_upper_side(open, facing_weight, side);
+    for (std::size_t i = 0; i < side.size(); ++i)
+      side[i] = (open.empty() || !open[component[i]] ? side[i] : 0.) + facing_weight * facing_side_of_point[i];
     return side;
   };
   const std::vector<double> side = with_facing(votes);
@@ -149,11 +155,6 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // Steps 6-7: the two smoothings and N_out, per scale of the confidence weights.
   const std::vector<std::pair<std::size_t, std::size_t> > must_agree =
     reliable_edges(neighborhoods.graph, points, input_normals);
-  // The side the facing votes alone give each point: a result against them counts as a disagreement.
-  std::vector<double> facing_side_of_point(points.size(), 0.);
-  add_facing_votes(input_normals, points, facing, visibility.sensors, 1., facing_side_of_point);
-  if (!open.empty())
-    sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
   const Smoothing_domain domain{neighborhoods.graph, component,     number_of_components,
                                 must_agree,          input_normals, facing_side_of_point};
   const std::vector<double>& scales = settings.confidence_weight_scales;

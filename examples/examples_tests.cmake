@@ -178,9 +178,29 @@ elseif(CASE STREQUAL "orient_scan_from_scanner_example.below")
   endif()
 
 elseif(CASE STREQUAL "orient_scan_from_scanner_example.bad_position")
-  run_example("${b9}" "${WORK}/out.ply" 596694 north 0)
-  if(rc EQUAL 0 OR NOT err MATCHES "Error: the scanner position must be three numbers\n" OR EXISTS "${WORK}/out.ply")
-    message(FATAL_ERROR "expected a failure naming the scanner position and no output")
+  # A word, an empty argument, NaN and infinity are not positions.
+  # (execute_process itself: run_example's list of arguments would drop the empty one)
+  foreach(bad "north" "" "nan" "inf")
+    execute_process(COMMAND "${EXAMPLE}" "${b9}" "${WORK}/out.ply" 596694 "${bad}" 0 WORKING_DIRECTORY "${WORK}"
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(rc EQUAL 0 OR NOT err MATCHES "^Error: the scanner position must be three finite numbers\n$"
+       OR EXISTS "${WORK}/out.ply")
+      message(FATAL_ERROR "'${bad}' as a coordinate: expected a failure naming the scanner position and no output")
+    endif()
+  endforeach()
+  # A scan 1 cm wide: a finite position 1e308 away cannot be mapped to the
+  # package's normalized frame, and the library's exception becomes one line.
+  set(grid "")
+  foreach(x RANGE 5)
+    foreach(y RANGE 4)
+      string(APPEND grid "0.00${x} 0.00${y} 0.000${x}\n")
+    endforeach()
+  endforeach()
+  file(WRITE "${WORK}/small.xyz" "${grid}")
+  run_example("${WORK}/small.xyz" "${WORK}/out.ply" 1e308 1e308 1e308)
+  if(rc EQUAL 0 OR NOT err MATCHES "^Error: orient_by_contraction_visibility: a viewpoint is too far from the points\n$"
+     OR EXISTS "${WORK}/out.ply")
+    message(FATAL_ERROR "a scanner too far away: expected the library's one-line error and no output")
   endif()
 
 elseif(CASE STREQUAL "custom_property_maps_example.default")

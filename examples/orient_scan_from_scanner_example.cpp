@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,13 +52,18 @@ int main(int argc, char* argv[])
   Point scanner;
   if (argc == 6)
   {
-    char* end[3];
-    scanner = Point(std::strtod(argv[3], &end[0]), std::strtod(argv[4], &end[1]), std::strtod(argv[5], &end[2]));
-    if (*end[0] != '\0' || *end[1] != '\0' || *end[2] != '\0')
+    double c[3];
+    for (int i = 0; i < 3; ++i)
     {
-      std::cerr << "Error: the scanner position must be three numbers" << std::endl;
-      return EXIT_FAILURE;
+      char* end = nullptr;
+      c[i] = std::strtod(argv[3 + i], &end);
+      if (end == argv[3 + i] || *end != '\0' || !std::isfinite(c[i]))
+      {
+        std::cerr << "Error: the scanner position must be three finite numbers" << std::endl;
+        return EXIT_FAILURE;
+      }
     }
+    scanner = Point(c[0], c[1], c[2]);
   }
   else
   {
@@ -77,8 +83,17 @@ int main(int argc, char* argv[])
   // A scan that stores a sensor position per point passes it as
   // viewpoint_map(map) instead.
   const std::vector<Point> scanners(1, scanner);
-  Point_set::iterator unoriented = CGAL::orient_by_contraction_visibility<Concurrency_tag>(
-    points, CGAL::parameters::orientation_parameters(points.parameters()).viewpoints(scanners));
+  Point_set::iterator unoriented;
+  try
+  {
+    unoriented = CGAL::orient_by_contraction_visibility<Concurrency_tag>(
+      points, CGAL::parameters::orientation_parameters(points.parameters()).viewpoints(scanners));
+  }
+  catch (const std::invalid_argument& error) // a scanner too far from the points to be mapped
+  {
+    std::cerr << "Error: " << error.what() << std::endl;
+    return EXIT_FAILURE;
+  }
   /// [Scanner]
   const std::size_t number_unoriented = std::distance(unoriented, points.end());
   std::cout << points.size() - number_unoriented << " points oriented, " << number_unoriented << " unoriented"

@@ -123,6 +123,8 @@ private:
       throw op::Error("INPUT '" + o_.input + "' has no normals (--normals input needs them)" +
                       (input.columns_note.empty() ? std::string() : ": its " + input.columns_note));
     file_points_ = std::move(input.file_points);
+    if (!o_.sensor_properties[0].empty())
+      sensors_ = op::sensor_positions(file_points_, o_.sensor_properties, o_.input);
     const std::vector<std::string> properties = file_points_.base().properties();
     if (o_.confidence && std::count(properties.begin(), properties.end(), "confidence") > 0 &&
         !file_points_.property_map<int>("confidence").second)
@@ -241,7 +243,7 @@ private:
   {
     bar_.start("orient");
     std::vector<int> votes(size_, 0);
-    op::with_orienter_parameters(o_, scanners_, votes, progress(), [&](const auto& np) {
+    op::with_orienter_parameters(o_, scanners_, sensors_, votes, progress(), [&](const auto& np) {
       const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work_, np);
       oriented_ = std::size_t(first_unoriented - work_.begin());
     });
@@ -255,6 +257,9 @@ private:
                        (scanners_.empty() ? std::to_string(o_.viewpoint_count) + " viewpoints"
                                           : std::to_string(scanners_.size()) +
                                               (scanners_.size() == 1 ? " scanner position" : " scanner positions"));
+    if (!sensors_.empty())
+      text += ", the scanner of each point from " + o_.sensor_properties[0] + ", " + o_.sensor_properties[1] + ", " +
+              o_.sensor_properties[2];
     if (oriented_ > 0)
       text += " (" + std::to_string(voted) + " points got a non-zero vote)";
     return text;
@@ -406,6 +411,7 @@ private:
   op::Staged_files staged_;
   std::string output_temp_, mesh_temp_, picture_temp_;
   std::vector<Point> scanners_;   // --viewpoints-file
+  std::vector<Point> sensors_;    // --sensor-properties: each point's scanner, by INPUT index
   std::size_t size_ = 0;          // INPUT's points
   std::vector<Entry> work_;       // until orient()'s end: the points with finite coordinates
   std::vector<Entry> non_finite_; // and the others

@@ -85,6 +85,7 @@ set(error_cases
   "viewpoints_file_missing|@IN@ @TARGETS@ --viewpoints-file @WORK@/nothing.xyz|cannot read --viewpoints-file"
   "viewpoints_file_garbage|@IN@ @TARGETS@ --viewpoints-file @WORK@/views.xyz|line 2"
   "viewpoints_file_empty|@IN@ @TARGETS@ --viewpoints-file @WORK@/views.xyz|holds no viewpoint"
+  "sensor_properties_missing|@IN@ @TARGETS@ --sensor-properties scanner_x,scanner_y,scanner_z|INPUT '@IN@' has no float or double property 'scanner_x' (--sensor-properties)"
   "normals_input_without_normals|@IN@ @TARGETS@ --normals input|has no normals"
   "normals_input_colours|@WORK@/colours.xyz @TARGETS@ --normals input|has no normals (--normals input needs them): its columns 4-6 are colours"
   "confidence_of_another_type|@WORK@/float_confidence.ply -o @OUT@ --confidence|has a property \"confidence\" that is not an int"

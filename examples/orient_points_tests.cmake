@@ -34,7 +34,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     remove_outliers simplify
     normals_pca normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
-    confidence viewpoints_6 viewpoints_26 viewpoints_file weights solved_points
+    confidence viewpoints_6 viewpoints_26 viewpoints_file sensor_properties weights solved_points
     # Poisson and picture.
     reconstruct_off reconstruct_ply reconstruct_obj trim_open_surface failed_reconstruction_keeps_output render render_back_facing
     render_unoriented_grey render_up_guessed
@@ -47,6 +47,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_missing_input error_input_is_folder error_empty_input error_garbage_xyz error_garbage_ply error_truncated_ply
     error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_output_folder_missing
     error_thinning_leaves_too_few error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
+    error_sensor_properties_missing
     error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_same_target
     error_output_is_input error_output_is_input_by_another_path error_mesh_is_input
     error_too_few_points_for_jet error_too_few_points_to_reconstruct error_points_all_equal
@@ -323,6 +324,44 @@ elseif(CASE STREQUAL "viewpoints_file")
     message(FATAL_ERROR "stderr does not report 8 scanner positions:\n${err}")
   endif()
 
+elseif(CASE STREQUAL "sensor_properties")
+  # A floor and a ceiling 10 apart (bumpy 40 x 40 sheets: z 0, 0.25 or 0.5
+  # over a unit grid), the floor scanned from 100 above, the ceiling from 100
+  # below, each point's scanner in its float properties sx sy sz. No single
+  # position turns the floor up and the ceiling down; each point's does
+  # (reference.xyz).
+  set(ply "")
+  set(reference "")
+  foreach(sheet 0 1)
+    foreach(x RANGE 39)
+      foreach(y RANGE 39)
+        math(EXPR bump "(${x} * 7 + ${y} * 3) % 3 * 25")
+        if(sheet EQUAL 0)
+          string(APPEND ply "${x} ${y} 0.${bump} 20 20 100\n")
+          string(APPEND reference "${x} ${y} 0.${bump} 0 0 1\n")
+        else()
+          string(APPEND ply "${x} ${y} 10.${bump} 20 20 -100\n")
+          string(APPEND reference "${x} ${y} 10.${bump} 0 0 -1\n")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  file(WRITE "${WORK}/room.ply" "ply\nformat ascii 1.0\nelement vertex 3200\nproperty float x\nproperty float y\n"
+             "property float z\nproperty float sx\nproperty float sy\nproperty float sz\nend_header\n${ply}")
+  file(WRITE "${WORK}/reference.xyz" "${reference}")
+  tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${OUT}" --sensor-properties sx,sy,sz
+                  CHECK_ARGS normals "${WORK}/reference.xyz" "${OUT}" 0.99)
+  if(NOT err MATCHES "the scanner of each point from sx, sy, sz")
+    message(FATAL_ERROR "stderr does not report the scanner of each point:\n${err}")
+  endif()
+  # Without them both sheets come out on the same side: half of the points against the reference.
+  tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${WORK}/no_scanners.ply")
+  execute_process(COMMAND "${CHECK}" normals "${WORK}/reference.xyz" "${WORK}/no_scanners.ply" 0.9
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "the sheets came out as their scanners see them without the scanners:\n${out}${err}")
+  endif()
+
 elseif(CASE STREQUAL "solved_points")
   sphere(sphere.xyz 3000)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --solved-points 800
@@ -453,7 +492,7 @@ elseif(CASE STREQUAL "help")
     message(FATAL_ERROR "--help exited with ${rc}")
   endif()
   foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --mesh-resolution --trim --render --size --view --up --quiet --remove-outliers --simplify
-                 --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file
+                 --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file --sensor-properties
                  --hpr-exponent --attraction-weight --contraction-weight --confidence-scales --mst-neighbors --help)
     string(FIND "${out}" "  ${option} " at)
     if(at EQUAL -1)

@@ -47,6 +47,7 @@ struct Options
   std::size_t neighbors = CGAL::Orient_by_contraction_visibility::Defaults::number_of_neighbors;
   std::size_t viewpoint_count = 14;
   std::string viewpoints_file;
+  std::array<std::string, 3> sensor_properties; // empty names: none
   double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
   std::optional<double> contraction_weight;
@@ -163,6 +164,11 @@ Orientation:
   --viewpoints-file FILE     scanner positions in INPUT's coordinates, one
                              "x y z" per line, instead of the cube: what a
                              scanner sees faces it
+  --sensor-properties X,Y,Z  the names of INPUT's three properties (PLY
+                             properties, or an .xyz file's column_N) that
+                             hold each point's scanner position in INPUT's
+                             coordinates: each point gets the side of its
+                             normal that faces its own scanner
   --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
                              (default @G@; G > 0)
   --attraction-weight W      W_H of the contraction (default @WH@; W > 0)
@@ -247,18 +253,29 @@ inline std::size_t parse_count(const std::string& option, const std::string& tex
   return std::size_t(v);
 }
 
-inline std::array<double, 3> parse_direction(const std::string& option, const std::string& text)
+/// The three comma-separated fields of `text` ("A,B,C"), each non-empty.
+inline std::array<std::string, 3> three_fields(const std::string& option, const std::string& text, const char* form)
 {
-  std::array<double, 3> d;
+  std::array<std::string, 3> fields;
   std::size_t start = 0;
   for (int i = 0; i < 3; ++i)
   {
     const std::size_t comma = text.find(',', start);
     if ((i < 2) == (comma == std::string::npos))
-      throw Error(option + " expects X,Y,Z, not '" + text + "'");
-    d[i] = parse_double(option, text.substr(start, i < 2 ? comma - start : std::string::npos));
+      throw Error(option + " expects " + form + ", not '" + text + "'");
+    fields[i] = text.substr(start, i < 2 ? comma - start : std::string::npos);
+    if (fields[i].empty())
+      throw Error(option + " expects " + form + ", not '" + text + "'");
     start = comma + 1;
   }
+  return fields;
+}
+
+inline std::array<double, 3> parse_direction(const std::string& option, const std::string& text)
+{
+  const std::array<std::string, 3> fields = three_fields(option, text, "X,Y,Z");
+  const std::array<double, 3> d = {
+    {parse_double(option, fields[0]), parse_double(option, fields[1]), parse_double(option, fields[2])}};
   if (d[0] == 0. && d[1] == 0. && d[2] == 0.)
     throw Error(option + " must not be the zero vector");
   return d;
@@ -399,6 +416,8 @@ inline Options parse_options(int argc, char** argv)
     }
     else if (name == "--viewpoints-file")
       o.viewpoints_file = next();
+    else if (name == "--sensor-properties")
+      o.sensor_properties = three_fields(name, next(), "three property names X,Y,Z");
     else if (name == "--hpr-exponent")
     {
       o.hpr_exponent = parse_double(name, next());
@@ -541,11 +560,12 @@ inline Options parse_options(int argc, char** argv)
   if (given_viewpoints && !o.viewpoints_file.empty())
     throw Error("give either --viewpoints or --viewpoints-file, not both");
   const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() || given_weights ||
-                          o.contraction_weight || given_solved_points;
+                          o.contraction_weight || given_solved_points || !o.sensor_properties[0].empty();
   if (o.method != Method::contraction_visibility)
   {
     if (cv_options)
-      throw Error("--neighbors, --viewpoints(-file), --hpr-exponent, --solved-points and the weights apply to "
+      throw Error("--neighbors, --viewpoints(-file), --sensor-properties, --hpr-exponent, --solved-points and the "
+                  "weights apply to "
                   "--method contraction-visibility only");
     if (o.confidence)
       throw Error("--confidence needs --method contraction-visibility (the votes come from it)");

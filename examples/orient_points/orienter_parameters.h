@@ -29,14 +29,28 @@ struct Vote_map
   friend void put(const Vote_map& map, const Entry& e, int vote) { (*map.votes)[std::get<2>(e)] = vote; }
 };
 
+/// Readable property map Entry -> the scanner position of the entry's INPUT
+/// index (--sensor-properties).
+struct Sensor_map
+{
+  typedef Entry key_type;
+  typedef Point value_type;
+  typedef const Point& reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<Point>* sensors;
+  friend const Point& get(const Sensor_map& map, const Entry& e) { return (*map.sensors)[std::get<2>(e)]; }
+};
+
 /// Calls f(np) with the orienter's parameters from `o`, the votes put in
 /// `votes` by INPUT index. contraction_weight is passed only when it was
 /// given (its default, 1/(5E), depends on the input and has no value to
 /// pass), the scanner positions only when a file gave them (the default is
-/// the viewcube).
+/// the viewcube), the scanner of each point (`sensors`, by INPUT index) only
+/// when INPUT's properties gave them.
 template <typename Callback, typename F>
-void with_orienter_parameters(const Options& o, const std::vector<Point>& scanners, std::vector<int>& votes,
-                              const Callback& callback, F&& f)
+void with_orienter_parameters(const Options& o, const std::vector<Point>& scanners,
+                              const std::vector<Point>& sensors, std::vector<int>& votes, const Callback& callback,
+                              F&& f)
 {
   const auto np = CGAL::parameters::number_of_neighbors(o.neighbors)
                     .point_map(Point_map())
@@ -48,11 +62,17 @@ void with_orienter_parameters(const Options& o, const std::vector<Point>& scanne
                     .confidence_weight_scales(o.confidence_scales)
                     .maximum_number_of_solved_points(o.solved_points)
                     .callback(callback);
-  const auto with_scanners = [&](const auto& chain) {
-    if (scanners.empty())
+  const auto with_sensors = [&](const auto& chain) {
+    if (sensors.empty())
       f(chain);
     else
-      f(chain.viewpoints(scanners));
+      f(chain.viewpoint_map(Sensor_map{&sensors}));
+  };
+  const auto with_scanners = [&](const auto& chain) {
+    if (scanners.empty())
+      with_sensors(chain);
+    else
+      with_sensors(chain.viewpoints(scanners));
   };
   if (o.contraction_weight)
     with_scanners(np.contraction_weight(*o.contraction_weight));

@@ -15,6 +15,7 @@
 #include <CGAL/property_map.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -325,6 +326,31 @@ inline std::vector<Point> read_viewpoints(const std::string& path)
   if (v.empty())
     throw Error("--viewpoints-file '" + path + "' holds no viewpoint");
   return v;
+}
+
+/// The scanner position of each point of INPUT, in its order, from its three
+/// properties `names` (--sensor-properties), each a float or a double one.
+inline std::vector<Point> sensor_positions(const Point_set& points, const std::array<std::string, 3>& names,
+                                           const std::string& path)
+{
+  std::array<std::vector<double>, 3> coordinates;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    std::vector<double>& c = coordinates[axis];
+    c.reserve(points.size());
+    const auto as_double = points.property_map<double>(names[axis]);
+    const auto as_float = points.property_map<float>(names[axis]);
+    if (!as_double.second && !as_float.second)
+      throw Error("INPUT '" + path + "' has no float or double property '" + names[axis] +
+                  "' (--sensor-properties)");
+    for (Point_set::Index i : points)
+      c.push_back(as_double.second ? as_double.first[i] : double(as_float.first[i]));
+  }
+  std::vector<Point> sensors;
+  sensors.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    sensors.emplace_back(coordinates[0][i], coordinates[1][i], coordinates[2][i]);
+  return sensors;
 }
 
 /// Reads INPUT (a checked file) with CGAL::IO::read_point_set(). `chatter`

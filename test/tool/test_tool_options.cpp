@@ -96,6 +96,14 @@ const Error_row option_error_rows[] = {
   {"viewpoints_7", "--viewpoints 7",
    "--viewpoints: the orienter's number_of_viewcube_viewpoints must be 6, 14 or 26"},
   {"viewpoints_both", "--viewpoints 6 --viewpoints-file views.xyz", "not both"},
+  {"sensor_properties_two", "--sensor-properties sx,sy",
+   "--sensor-properties expects three property names X,Y,Z, not 'sx,sy'"},
+  {"sensor_properties_four", "--sensor-properties sx,sy,sz,sw",
+   "--sensor-properties expects three property names X,Y,Z, not 'sx,sy,sz,sw'"},
+  {"sensor_properties_empty_name", "--sensor-properties sx,,sz",
+   "--sensor-properties expects three property names X,Y,Z, not 'sx,,sz'"},
+  {"sensor_properties_with_mst", "--method mst --sensor-properties sx,sy,sz",
+   "apply to --method contraction-visibility only"},
   {"normals_unknown", "--normals magic", "--normals must be jet, pca or input"},
   {"method_unknown", "--method magic", "--method must be"},
   {"mst_option_with_cv", "--mst-neighbors 12", "--mst-neighbors applies to --method mst only"},
@@ -173,7 +181,9 @@ std::string describe(const op::Options& o)
      << "\nsimplify_factor=" << optional_number(o.simplify_factor) << "\nnormals=" << int(o.normals)
      << "\nnormal_neighbors=" << o.normal_neighbors << "\nmethod=" << int(o.method) << "\nneighbors=" << o.neighbors
      << "\nviewpoint_count=" << o.viewpoint_count << "\nviewpoints_file=" << o.viewpoints_file
-     << "\nhpr_exponent=" << o.hpr_exponent << "\nattraction_weight=" << o.attraction_weight
+     << "\nsensor_properties=" << o.sensor_properties[0] << ";" << o.sensor_properties[1] << ";"
+     << o.sensor_properties[2] << "\nhpr_exponent=" << o.hpr_exponent
+     << "\nattraction_weight=" << o.attraction_weight
      << "\ncontraction_weight=" << optional_number(o.contraction_weight) << "\nconfidence_scales=";
   for (double a : o.confidence_scales)
     os << a << ";";
@@ -227,6 +237,10 @@ const Parsed_row parsed_rows[] = {
    [](op::Options& o) { o.solved_points = (std::numeric_limits<std::size_t>::max)(); }},
   {"viewpoints_file", "in.xyz -o out.ply --viewpoints-file views.xyz",
    [](op::Options& o) { o.viewpoints_file = "views.xyz"; }},
+  {"sensor_properties", "in.xyz -o out.ply --sensor-properties scanner_x,scanner_y,scanner_z",
+   [](op::Options& o) {
+     o.sensor_properties = {{"scanner_x", "scanner_y", "scanner_z"}};
+   }},
   {"method_mst", "in.xyz -o out.ply --method mst --mst-neighbors 2",
    [](op::Options& o) {
      o.method = op::Method::mst;

@@ -22,6 +22,7 @@
 #include <CGAL/pca_estimate_normals.h>
 
 #include "orient_points/mst_each_piece.h"
+#include "orient_points/normal_neighbors.h"
 #include "orient_points/options.h"
 #include "orient_points/orienter_parameters.h"
 #include "orient_points/progress.h"
@@ -193,15 +194,16 @@ private:
           "INPUT '" + o_.input + "' has " + std::to_string(work_.size()) + " points with finite coordinates; " +
           (o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + " needs " + std::to_string(minimum));
       bar_.start("normals");
+      const std::size_t k = o_.normal_neighbors ? *o_.normal_neighbors : op::automatic_normal_neighbors(work_);
       const auto np = CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()).callback(progress());
       if (o_.normals == op::Normals::jet)
-        CGAL::jet_estimate_normals<Concurrency>(work_, (unsigned int)o_.normal_neighbors, np);
+        CGAL::jet_estimate_normals<Concurrency>(work_, (unsigned int)k, np);
       else
-        CGAL::pca_estimate_normals<Concurrency>(work_, (unsigned int)o_.normal_neighbors, np);
+        CGAL::pca_estimate_normals<Concurrency>(work_, (unsigned int)k, np);
       bar_.finish();
       log_.stage("normals", watch.seconds(),
-                 std::string(o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + ", " +
-                   std::to_string(o_.normal_neighbors) + " neighbours");
+                 std::string(o_.normals == op::Normals::jet ? "jet fitting" : "PCA") + ", " + std::to_string(k) +
+                   " neighbours" + (o_.normal_neighbors ? "" : " (auto)"));
     }
     else
       log_.stage("normals", watch.seconds(), "the file's");

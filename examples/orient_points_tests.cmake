@@ -32,7 +32,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     # Normals and methods.
     # Thinning.
     remove_outliers simplify
-    normals_pca normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
+    normals_pca normal_neighbors_auto normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
     confidence viewpoints_6 viewpoints_26 viewpoints_file sensor_properties weights solved_points
     # Poisson and picture.
@@ -244,6 +244,26 @@ elseif(CASE STREQUAL "normals_pca")
   sphere(sphere.xyz 1500)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normals pca --normal-neighbors 12
                   CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+
+elseif(CASE STREQUAL "normal_neighbors_auto")
+  # By default the neighbours of the normals follow CGAL's scale estimate,
+  # within 18-30: 18 on a clean sphere, 30 on one whose points are moved up
+  # to 10 % of its radius (the sphere with outward normals as reference).
+  sphere(sphere.xyz 1500)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}")
+  if(NOT err MATCHES "jet fitting, 18 neighbours \\(auto\\)")
+    message(FATAL_ERROR "a clean sphere did not get 18 neighbours by default:\n${err}")
+  endif()
+  sphere(noisy.xyz 3000 --noise 0.1)
+  sphere(reference.xyz 3000 --noise 0.1 --normals outward)
+  tool_then_check(TOOL_ARGS "${WORK}/noisy.xyz" -o "${OUT}" CHECK_ARGS normals "${WORK}/reference.xyz" "${OUT}" 0.999)
+  if(NOT err MATCHES "jet fitting, 30 neighbours \\(auto\\)")
+    message(FATAL_ERROR "a noisy sphere did not get 30 neighbours by default:\n${err}")
+  endif()
+  tool_then_check(TOOL_ARGS "${WORK}/noisy.xyz" -o "${OUT}" --normal-neighbors 24)
+  if(NOT err MATCHES "jet fitting, 24 neighbours\n")
+    message(FATAL_ERROR "--normal-neighbors 24 was not used:\n${err}")
+  endif()
 
 elseif(CASE STREQUAL "normals_input" OR CASE STREQUAL "normals_input_drop")
   # Random signs, and every 37th normal 0 0 0: those stay in place with a

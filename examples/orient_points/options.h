@@ -39,7 +39,7 @@ struct Options
   std::optional<double> outlier_factor;
   std::optional<double> simplify_factor;
   Normals normals = Normals::jet;
-  std::size_t normal_neighbors = 18;
+  std::optional<std::size_t> normal_neighbors; // unset: auto (normal_neighbors.h)
   Method method = Method::contraction_visibility;
 
   // CGAL::orient_by_contraction_visibility(), with the library's defaults.
@@ -145,7 +145,9 @@ INPUT's order):
 Unoriented normals:
   --normals jet|pca|input    jet fitting (default), PCA, or the normals of
                              INPUT (an error when INPUT has none)
-  --normal-neighbors K       neighbours for jet and PCA (default 18)
+  --normal-neighbors K|auto  neighbours for jet and PCA; auto (default):
+                             CGAL's scale estimate at 1000 of the points,
+                             taken within 18-30 (more under noise)
 
 Orientation:
   --method NAME              contraction-visibility (default): the paper's
@@ -388,7 +390,8 @@ inline Options parse_options(int argc, char** argv)
     }
     else if (name == "--normal-neighbors")
     {
-      o.normal_neighbors = parse_count(name, next(), 1);
+      const std::string v = next();
+      o.normal_neighbors = v == "auto" ? std::nullopt : std::optional<std::size_t>(parse_count(name, v, 1));
       given_normal_neighbors = true;
     }
     else if (name == "--method")
@@ -552,9 +555,9 @@ inline Options parse_options(int argc, char** argv)
 
   if (o.normals == Normals::input && given_normal_neighbors)
     throw Error("--normal-neighbors does not apply to --normals input");
-  if (o.normals == Normals::jet && o.normal_neighbors < 6)
+  if (o.normals == Normals::jet && o.normal_neighbors && *o.normal_neighbors < 6)
     throw Error("--normal-neighbors must be at least 6 for jet fitting (a quadric has 6 coefficients)");
-  if (o.normals == Normals::pca && o.normal_neighbors < 3)
+  if (o.normals == Normals::pca && o.normal_neighbors && *o.normal_neighbors < 3)
     throw Error("--normal-neighbors must be at least 3 for PCA (a plane needs 3 points)");
 
   if (given_viewpoints && !o.viewpoints_file.empty())

@@ -6,7 +6,7 @@
 //   orient_points_make_sphere OUT N [--normals none|outward|inward|random]
 //                             [--zero-normal-every M] [--nan-every M]
 //                             [--seed S] [--ascii] [--colours] [--label]
-//                             [--hemisphere]
+//                             [--hemisphere] [--noise F]
 //
 // The sphere has centre (0.3, -0.2, 0.5) and radius 1.5, so the tool's
 // normalization is exercised. --zero-normal-every M gives every M-th point
@@ -15,7 +15,8 @@
 // colours red, green, blue (uchar PLY properties; in a text file three
 // columns after x y z), --label an int label (a PLY property; in a text file
 // one column), both from the point's index. --hemisphere samples only the
-// half above the centre (z > 0.5): an open surface.
+// half above the centre (z > 0.5): an open surface. --noise F moves each
+// point along its radius by up to F times the radius, either way.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Point_set_3.h>
@@ -37,15 +38,16 @@ int main(int argc, char** argv)
 {
   if (argc < 3)
   {
-    std::cerr
-      << "usage: " << argv[0] << " OUT N [--normals none|outward|inward|random] "
-      << "[--zero-normal-every M] [--nan-every M] [--seed S] [--ascii] [--colours] [--label] [--hemisphere]\n";
+    std::cerr << "usage: " << argv[0] << " OUT N [--normals none|outward|inward|random] "
+              << "[--zero-normal-every M] [--nan-every M] [--seed S] [--ascii] [--colours] [--label] [--hemisphere] "
+              << "[--noise F]\n";
     return 2;
   }
   const std::string out = argv[1];
   const long count = std::atol(argv[2]);
   std::string normals = "none";
   long zero_every = 0, nan_every = 0;
+  double noise = 0.;
   unsigned seed = 7;
   bool ascii = false, colours = false, label = false, hemisphere = false;
   for (int i = 3; i < argc; ++i)
@@ -67,6 +69,8 @@ int main(int argc, char** argv)
       label = true;
     else if (a == "--hemisphere")
       hemisphere = true;
+    else if (a == "--noise" && i + 1 < argc)
+      noise = std::atof(argv[++i]);
     else
     {
       std::cerr << "make_sphere: unknown argument " << a << "\n";
@@ -98,7 +102,7 @@ int main(int argc, char** argv)
     const double z = random.get_double(hemisphere ? 0. : -1., 1.), phi = random.get_double(0., 2. * M_PI);
     const double s = std::sqrt(std::max(0., 1. - z * z));
     const Vector u(s * std::cos(phi), s * std::sin(phi), z);
-    Point p = CGAL::ORIGIN + centre + radius * u;
+    Point p = CGAL::ORIGIN + centre + radius * (1. + (noise > 0. ? random.get_double(-noise, noise) : 0.)) * u;
     if (nan_every > 0 && (i + 1) % nan_every == 0)
     {
       const double nan = std::numeric_limits<double>::quiet_NaN();

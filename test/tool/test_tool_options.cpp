@@ -78,6 +78,7 @@ const Error_row option_error_rows[] = {
   {"remove_outliers_zero", "--remove-outliers 0", "--remove-outliers must be positive"},
   {"simplify_text", "--simplify fine", "--simplify expects a number"},
   {"normal_neighbors_small", "--normal-neighbors 4", "at least 6 for jet"},
+  {"normal_neighbors_text", "--normal-neighbors many", "--normal-neighbors expects a whole number, not 'many'"},
   {"attraction_negative", "--attraction-weight -2",
    "--attraction-weight: the orienter's attraction_weight must be positive"},
   {"attraction_zero", "--attraction-weight 0",
@@ -179,10 +180,10 @@ std::string describe(const op::Options& o)
   };
   os << "input=" << o.input << "\noutput=" << o.output << "\noutlier_factor=" << optional_number(o.outlier_factor)
      << "\nsimplify_factor=" << optional_number(o.simplify_factor) << "\nnormals=" << int(o.normals)
-     << "\nnormal_neighbors=" << o.normal_neighbors << "\nmethod=" << int(o.method) << "\nneighbors=" << o.neighbors
-     << "\nviewpoint_count=" << o.viewpoint_count << "\nviewpoints_file=" << o.viewpoints_file
-     << "\nsensor_properties=" << o.sensor_properties[0] << ";" << o.sensor_properties[1] << ";"
-     << o.sensor_properties[2] << "\nhpr_exponent=" << o.hpr_exponent
+     << "\nnormal_neighbors=" << (o.normal_neighbors ? std::to_string(*o.normal_neighbors) : "auto")
+     << "\nmethod=" << int(o.method) << "\nneighbors=" << o.neighbors << "\nviewpoint_count=" << o.viewpoint_count
+     << "\nviewpoints_file=" << o.viewpoints_file << "\nsensor_properties=" << o.sensor_properties[0] << ";"
+     << o.sensor_properties[1] << ";" << o.sensor_properties[2] << "\nhpr_exponent=" << o.hpr_exponent
      << "\nattraction_weight=" << o.attraction_weight
      << "\ncontraction_weight=" << optional_number(o.contraction_weight) << "\nconfidence_scales=";
   for (double a : o.confidence_scales)
@@ -220,6 +221,9 @@ const Parsed_row parsed_rows[] = {
      o.normals = op::Normals::pca;
      o.normal_neighbors = 3;
    }},
+  {"normal_neighbors", "in.xyz -o out.ply --normal-neighbors 24", [](op::Options& o) { o.normal_neighbors = 24; }},
+  // auto is the default: given or not, the same options.
+  {"normal_neighbors_auto", "in.xyz -o out.ply --normal-neighbors 24 --normal-neighbors auto", [](op::Options&) {}},
   {"normals_input", "in.xyz -o out.ply --normals input", [](op::Options& o) { o.normals = op::Normals::input; }},
   {"orienter_parameters",
    "in.xyz -o out.ply --neighbors 1 --viewpoints 26 --hpr-exponent 2 --attraction-weight 3 --contraction-weight 0.5 "

@@ -177,6 +177,8 @@ private:
                       " points with finite coordinates, too few to span a surface (at least " +
                       std::to_string(needed) + " not on a line): use a larger factor");
     size_ = op::keep_only(size_, work_, non_finite_, file_points_);
+    if (!sensors_.empty()) // by INPUT index, which thinning renumbers
+      sensors_ = op::sensor_positions(file_points_, o_.sensor_properties, o_.input);
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if (!o_.reconstruct.empty())
       op::check_reconstructible(left, "the set of points left by thinning");

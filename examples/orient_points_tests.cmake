@@ -374,6 +374,12 @@ elseif(CASE STREQUAL "sensor_properties")
   if(NOT err MATCHES "the scanner of each point from sx, sy, sz")
     message(FATAL_ERROR "stderr does not report the scanner of each point:\n${err}")
   endif()
+  # Thinning renumbers the points: each keeps its own scanner.
+  tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${WORK}/thinned.ply" --sensor-properties sx,sy,sz --simplify 2
+                  CHECK_ARGS normals "${WORK}/reference.xyz" "${WORK}/thinned.ply" 0.99 --subset)
+  if(NOT err MATCHES "thin .* 1060 points left")
+    message(FATAL_ERROR "--simplify 2 did not thin the sheets to 1060 points:\n${err}")
+  endif()
   # Without them both sheets come out on the same side: half of the points against the reference.
   tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${WORK}/no_scanners.ply")
   execute_process(COMMAND "${CHECK}" normals "${WORK}/reference.xyz" "${WORK}/no_scanners.ply" 0.9

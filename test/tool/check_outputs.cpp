@@ -14,9 +14,10 @@
 //     property "confidence" (0 on unorientable points, non-zero on at least
 //     a fraction V, default 0.5, of the others);
 //     without, it has none.
-//   orient_points_check normals REFERENCE OUTPUT F
-//     OUTPUT has REFERENCE's points in REFERENCE's order, and at least a
-//     fraction F of its normals point to the side of REFERENCE's normals.
+//   orient_points_check normals REFERENCE OUTPUT F [--subset]
+//     OUTPUT has REFERENCE's points in REFERENCE's order (with --subset,
+//     some of them, in order), and at least a fraction F of its normals
+//     point to the side of REFERENCE's normals.
 //   orient_points_check properties REFERENCE OUTPUT
 //     Every property of REFERENCE's points but the coordinates and normals
 //     (PLY properties such as colours and labels) is in OUTPUT with the same
@@ -262,26 +263,29 @@ int check_points(int argc, char** argv)
 
 int check_normals(int argc, char** argv)
 {
-  if (argc != 5)
-    return fail("normals REFERENCE OUTPUT F");
+  const bool subset = argc == 6 && std::string(argv[5]) == "--subset";
+  if (argc != 5 && !subset)
+    return fail("normals REFERENCE OUTPUT F [--subset]");
   const double min_agreement = std::atof(argv[4]);
   Point_set reference, output;
   if (!CGAL::IO::read_point_set(argv[2], reference) || !reference.has_normal_map())
     return fail(std::string("cannot read reference normals from ") + argv[2]);
   if (!CGAL::IO::read_point_set(argv[3], output) || !output.has_normal_map())
     return fail(std::string("cannot read output normals from ") + argv[3]);
-  if (output.size() != reference.size())
+  if (!subset && output.size() != reference.size())
     return fail("output has " + std::to_string(output.size()) + " points, expected " +
                 std::to_string(reference.size()));
   std::size_t agreeing = 0;
   auto r = reference.begin();
   for (auto it = output.begin(); it != output.end(); ++it, ++r)
   {
-    if (!same_point(output.point(*it), reference.point(*r)))
-      return fail("point " + str(output.point(*it)) + " is not the reference's " + str(reference.point(*r)));
+    while (subset && r != reference.end() && !same_point(output.point(*it), reference.point(*r)))
+      ++r;
+    if (r == reference.end() || !same_point(output.point(*it), reference.point(*r)))
+      return fail("output point " + str(output.point(*it)) + " is not in the reference, in its order");
     agreeing += output.normal(*it) * reference.normal(*r) > 0. ? 1 : 0;
   }
-  const double agreement = double(agreeing) / double(output.size());
+  const double agreement = output.size() > 0 ? double(agreeing) / double(output.size()) : 0.;
   if (agreement < min_agreement)
     return fail("normals on the reference's side " + std::to_string(agreement) + " below " +
                 std::to_string(min_agreement));

@@ -21,6 +21,7 @@
 #include <CGAL/orient_by_contraction_visibility.h>
 #include <CGAL/pca_estimate_normals.h>
 
+#include "orient_points/help_text.h"
 #include "orient_points/mst_each_piece.h"
 #include "orient_points/normal_neighbors.h"
 #include "orient_points/options.h"

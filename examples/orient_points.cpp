@@ -126,7 +126,7 @@ private:
                       (input.columns_note.empty() ? std::string() : ": its " + input.columns_note));
     file_points_ = std::move(input.file_points);
     if (!o_.sensor_properties[0].empty())
-      sensors_ = op::sensor_positions(file_points_, o_.sensor_properties, o_.input);
+      op::check_sensor_properties(file_points_, o_.sensor_properties, o_.input);
     const std::vector<std::string> properties = file_points_.base().properties();
     if (o_.confidence && std::count(properties.begin(), properties.end(), "confidence") > 0 &&
         !file_points_.property_map<int>("confidence").second)
@@ -178,8 +178,6 @@ private:
                       " points with finite coordinates, too few to span a surface (at least " +
                       std::to_string(needed) + " not on a line): use a larger factor");
     size_ = op::keep_only(size_, work_, non_finite_, file_points_);
-    if (!sensors_.empty()) // by INPUT index, which thinning renumbers
-      sensors_ = op::sensor_positions(file_points_, o_.sensor_properties, o_.input);
     log_.stage("thin", watch.seconds(), text + ": " + std::to_string(size_) + " points left");
     if (!o_.reconstruct.empty())
       op::check_reconstructible(left, "the set of points left by thinning");
@@ -248,7 +246,11 @@ private:
   {
     bar_.start("orient");
     std::vector<int> votes(size_, 0);
-    op::with_orienter_parameters(o_, scanners_, sensors_, votes, progress(), [&](const auto& np) {
+    // By index in file_points_, as the entries (thinning renumbers both alike).
+    const std::vector<Point> sensors = o_.sensor_properties[0].empty()
+                                         ? std::vector<Point>()
+                                         : op::sensor_positions(file_points_, o_.sensor_properties);
+    op::with_orienter_parameters(o_, scanners_, sensors, votes, progress(), [&](const auto& np) {
       const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work_, np);
       oriented_ = std::size_t(first_unoriented - work_.begin());
     });
@@ -262,7 +264,7 @@ private:
                        (scanners_.empty() ? std::to_string(o_.viewpoint_count) + " viewpoints"
                                           : std::to_string(scanners_.size()) +
                                               (scanners_.size() == 1 ? " scanner position" : " scanner positions"));
-    if (!sensors_.empty())
+    if (!sensors.empty())
       text += ", the scanner of each point from " + o_.sensor_properties[0] + ", " + o_.sensor_properties[1] + ", " +
               o_.sensor_properties[2];
     if (oriented_ > 0)
@@ -416,7 +418,6 @@ private:
   op::Staged_files staged_;
   std::string output_temp_, mesh_temp_, picture_temp_;
   std::vector<Point> scanners_;   // --viewpoints-file
-  std::vector<Point> sensors_;    // --sensor-properties: each point's scanner, by INPUT index
   std::size_t size_ = 0;          // INPUT's points
   std::vector<Entry> work_;       // until orient()'s end: the points with finite coordinates
   std::vector<Entry> non_finite_; // and the others

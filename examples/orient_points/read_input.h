@@ -328,10 +328,19 @@ inline std::vector<Point> read_viewpoints(const std::string& path)
   return v;
 }
 
-/// The scanner position of each point of INPUT, in its order, from its three
-/// properties `names` (--sensor-properties), each a float or a double one.
-inline std::vector<Point> sensor_positions(const Point_set& points, const std::array<std::string, 3>& names,
-                                           const std::string& path)
+/// Throws Error unless INPUT has the three float or double properties
+/// `names` (--sensor-properties).
+inline void check_sensor_properties(const Point_set& points, const std::array<std::string, 3>& names,
+                                    const std::string& path)
+{
+  for (const std::string& name : names)
+    if (!points.property_map<double>(name).second && !points.property_map<float>(name).second)
+      throw Error("INPUT '" + path + "' has no float or double property '" + name + "' (--sensor-properties)");
+}
+
+/// The scanner position of each point of `points`, in its order, from its
+/// three properties `names`, checked by check_sensor_properties().
+inline std::vector<Point> sensor_positions(const Point_set& points, const std::array<std::string, 3>& names)
 {
   std::array<std::vector<double>, 3> coordinates;
   for (int axis = 0; axis < 3; ++axis)
@@ -340,9 +349,6 @@ inline std::vector<Point> sensor_positions(const Point_set& points, const std::a
     c.reserve(points.size());
     const auto as_double = points.property_map<double>(names[axis]);
     const auto as_float = points.property_map<float>(names[axis]);
-    if (!as_double.second && !as_float.second)
-      throw Error("INPUT '" + path + "' has no float or double property '" + names[axis] +
-                  "' (--sensor-properties)");
     for (Point_set::Index i : points)
       c.push_back(as_double.second ? as_double.first[i] : double(as_float.first[i]));
   }

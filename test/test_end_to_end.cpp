@@ -80,12 +80,13 @@ TEST(EndToEnd, ANoisyOpenSheetThatTheViewpointsDoNotDecideIsPropagated)
   const double mst = ground_truth::outward_share(orienters::mst(sheet.points, normals, 18), sheet.true_normals);
   EXPECT_GE(mst, 0.95);
   EXPECT_GE(ground_truth::outward_share(checked, sheet.true_normals), mst - 0.005);
-  // Without the check the votes leave it split.
+  // Without the check the sheet is found open and voted from above (open_pieces.h; it came out
+  // split, under 90 %, before the views of each point's neighbourhood were counted).
   const double unchecked = ground_truth::outward_share(
     orienters::contraction_visibility(sheet.points, normals, nullptr,
                                       CGAL::parameters::viewpoint_agreement_threshold(0.)),
     sheet.true_normals);
-  EXPECT_LT(unchecked, 0.9);
+  EXPECT_GE(unchecked, mst - 0.005);
   const std::vector<Vector_3> sequential = orienters::contraction_visibility<CGAL::Sequential_tag>(
     sheet.points, normals, nullptr, CGAL::parameters::viewpoint_agreement_threshold(0.8));
   EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Sequential_tag>(
@@ -263,6 +264,48 @@ TEST(OpenScans, APlanarCheckerboardComesOutOnOneSide)
   const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals);
   for (const Vector_3& n : oriented)
     EXPECT_EQ(n, oriented.front());
+}
+
+namespace {
+
+/// PCA (k = 18) normals of n points sampled on CGAL's mesh `name`, moved by `noise` (a share of the diagonal).
+ground_truth::Sample noisy_mesh_sample(const char* name, std::size_t n, double noise, std::vector<Vector_3>& normals)
+{
+  ground_truth::Mesh mesh;
+  EXPECT_TRUE(ground_truth::load_mesh(std::string(CGAL_DATA_DIR) + "/meshes/" + name + ".off", mesh)) << name;
+  ground_truth::Sample s = ground_truth::sample_mesh(mesh, n, 7);
+  if (noise > 0.)
+    ground_truth::add_fixed_distance_noise(s, noise, 11);
+  normals = ground_truth::pca_normals(s.points, 18);
+  return s;
+}
+
+} // namespace
+
+TEST(OpenMeshes, NoisySheetsComeOutConsistentAsWithMst)
+{
+  // Under noise each view sees only the near face of the noise layer; the
+  // sheets are found open through their points' neighbourhoods (open_pieces.h).
+  // Before, they came out in patches: 63 % and 63 % consistent.
+  for (const char* name : {"fold", "negative"})
+  {
+    std::vector<Vector_3> normals;
+    const ground_truth::Sample s = noisy_mesh_sample(name, 30000, 0.005, normals);
+    const double ours =
+      ground_truth::consistent_share(orienters::contraction_visibility(s.points, normals), s.true_normals);
+    const double mst = ground_truth::consistent_share(orienters::mst(s.points, normals, 18), s.true_normals);
+    EXPECT_GE(ours, 0.98) << name;
+    EXPECT_GE(ours, mst - 0.005) << name;
+  }
+}
+
+TEST(OpenMeshes, AThinClosedPartSampledSparselyIsNotTakenForASheet)
+{
+  // The blade's two faces are a few graph edges apart at 4,000 points: seen
+  // through the neighbourhoods of every point it would look open (49 %).
+  std::vector<Vector_3> normals;
+  const ground_truth::Sample s = noisy_mesh_sample("blade", 4000, 0., normals);
+  EXPECT_GE(ground_truth::outward_share(orienters::contraction_visibility(s.points, normals), s.true_normals), 0.95);
 }
 
 struct Mesh_case

@@ -281,7 +281,9 @@ std::vector<char> open_pieces_of(const std::vector<Point>& points, const std::ve
 {
   const std::vector<std::size_t> component(points.size(), 0);
   const std::vector<Point> viewpoints = internal::viewcube_viewpoints();
-  internal::Sides_seen sides(points, normals, component, 1, viewpoints);
+  const internal::Neighborhoods neighborhoods =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(points, normals, 10);
+  internal::Sides_seen sides(points, normals, neighborhoods.graph, component, 1, viewpoints);
   std::vector<int> votes;
   EXPECT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
     points, points, viewpoints, 1., 1., [](std::size_t) { return true; }, votes, {}, nullptr,

@@ -118,7 +118,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const bool find_open_pieces = !visibility.viewpoints_are_scanners && visibility.sensors.empty();
   std::optional<Sides_seen> sides_seen;
   if (find_open_pieces)
-    sides_seen.emplace(points, input_normals, component, number_of_components, viewpoints);
+    sides_seen.emplace(points, input_normals, neighborhoods.graph, component, number_of_components, viewpoints);
   if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, settings.hpr_radius_exponent, sample_share,
                                         views_done_after(0), votes, visibility.viewpoint_group,
                                         check_undecided ? &group_votes : nullptr,

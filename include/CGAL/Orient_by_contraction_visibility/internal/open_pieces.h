@@ -8,7 +8,10 @@
 // one-sided scan, a terrain, a facade) is seen by the viewcube from both
 // sides, and the paper's votes of each side say "my side is the outside";
 // the smoothing then follows whichever side voted where, and the piece comes
-// out in patches. On such a piece the votes are replaced by facing votes
+// out in patches. Under noise each view sees few points, and only on the
+// near face of the noise layer: a point seen by few views directly is
+// counted by the views that see its neighbourhood. On such a piece the votes
+// are replaced by facing votes
 // (scanner_votes.h) of the viewpoints on one side of its mean plane, the
 // upper side (+z first, as mst_orient_normals() turns its seed up), which
 // orient it consistently; after the smoothing it is turned to its convex
@@ -18,6 +21,7 @@
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_OPEN_PIECES_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_OPEN_PIECES_H
 
+#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
 
 #include <Eigen/Eigenvalues>
@@ -30,15 +34,27 @@ namespace Orient_by_contraction_visibility {
 namespace internal {
 
 /// A piece is open when more than this share of the views that see its
-/// points (each point counting its smaller side) see them from behind. On
-/// 66 CGAL meshes x 3 noise levels, 30K points, no closed piece exceeded
-/// 0.11; open sheets and one-sided scans reach 0.17-0.38 (doc/tuning.md,
-/// "Pieces seen from both sides").
-constexpr double open_piece_two_sided_share = 0.15;
+/// points (each point counting its smaller side) see them from behind
+/// (figures in doc/tuning.md, "Pieces seen from both sides").
+constexpr double open_piece_two_sided_share = 0.22;
 
 /// Views closer than this cosine to a point's tangent plane see it at a
 /// grazing angle and tell neither side.
 constexpr double grazing_cosine = 0.2;
+
+/// A point seen directly by fewer views than this (outside the grazing
+/// band) is counted by the views that see it or a point at most
+/// `open_piece_rings` graph edges away: under noise the two sides of a sheet
+/// are the two faces of its noise layer, a few edges apart, and each view
+/// sees only the near one. Points seen well keep their own views, so the
+/// thin parts of closed shapes, whose faces are also a few edges apart, are
+/// not mistaken for sheets.
+constexpr int direct_sightings_enough = 2;
+constexpr std::size_t open_piece_rings = 3;
+
+/// The grazing band of the views of a neighbourhood (about 45 degrees): a
+/// noisy normal tilts that much.
+constexpr double neighbourhood_grazing_cosine = 0.7;
 
 /// An open piece whose contraction moves it more than this share (of the
 /// moves along its normals) toward the side it faces is turned around.
@@ -49,32 +65,36 @@ constexpr double concave_share = 0.1;
 class Sides_seen
 {
 public:
-  Sides_seen(const std::vector<Point>& points, const std::vector<Vector>& normals,
+  Sides_seen(const std::vector<Point>& points, const std::vector<Vector>& normals, const Neighbor_graph& graph,
              const std::vector<std::size_t>& component, std::size_t number_of_components,
              const std::vector<Point>& viewpoints)
-    : m_points(points), m_normals(normals), m_component(component), m_viewpoints(viewpoints),
-      m_front(points.size(), 0), m_back(points.size(), 0), m_upper_facing(points.size(), 0)
+    : m_points(points), m_normals(normals), m_graph(graph), m_component(component), m_viewpoints(viewpoints),
+      m_directly(points.size()), m_around(points.size()), m_upper_facing(points.size(), 0)
   {
     mean_planes(number_of_components);
   }
 
   /// One view's visibility of P then S (as visibility_votes() marks it): a
-  /// point is seen when p_i or s_i is.
+  /// point is seen when p_i or s_i is; its neighbourhood is seen when a
+  /// point at most `open_piece_rings` graph edges away is.
   void add_view(std::size_t view, const std::vector<char>& visible)
   {
     const std::size_t n = m_points.size();
     const Point& viewpoint = m_viewpoints[view];
+    std::vector<char> seen(n);
+    for (std::size_t i = 0; i < n; ++i)
+      seen[i] = visible[i] || visible[n + i];
+    const std::vector<char> around = within_rings(seen);
     for (std::size_t i = 0; i < n; ++i)
     {
-      if (!visible[i] && !visible[n + i])
+      if (!around[i])
         continue;
       const Vector to_view = viewpoint - m_points[i];
       const double length = std::sqrt(to_view.squared_length());
       const double cosine = length > 0. ? m_normals[i] * to_view / length : 0.;
-      if (cosine > grazing_cosine)
-        ++m_front[i];
-      else if (cosine < -grazing_cosine)
-        ++m_back[i];
+      if (seen[i])
+        m_directly.add(i, cosine, grazing_cosine);
+      m_around.add(i, cosine, neighbourhood_grazing_cosine);
       const std::size_t c = m_component[i];
       if (m_plane_normal[c] * (viewpoint - m_centroid[c]) > 0.)
         m_upper_facing[i] += cosine > 0. ? 1 : (cosine < 0. ? -1 : 0);
@@ -88,8 +108,9 @@ public:
     std::vector<double> behind(number_of_components, 0.), seen(number_of_components, 0.);
     for (std::size_t i = 0; i < m_points.size(); ++i)
     {
-      behind[m_component[i]] += double((std::min)(m_front[i], m_back[i]));
-      seen[m_component[i]] += double(m_front[i] + m_back[i]);
+      const Sides& sides = m_directly.sightings(i) >= direct_sightings_enough ? m_directly : m_around;
+      behind[m_component[i]] += double((std::min)(sides.front[i], sides.back[i]));
+      seen[m_component[i]] += double(sides.sightings(i));
     }
     std::vector<char> open(number_of_components, 0);
     for (std::size_t c = 0; c < number_of_components; ++c)
@@ -107,6 +128,36 @@ public:
   }
 
 private:
+  /// The views from in front of and behind each point's tangent plane.
+  struct Sides
+  {
+    explicit Sides(std::size_t n) : front(n, 0), back(n, 0) {}
+    void add(std::size_t i, double cosine, double grazing)
+    {
+      if (cosine > grazing)
+        ++front[i];
+      else if (cosine < -grazing)
+        ++back[i];
+    }
+    int sightings(std::size_t i) const { return front[i] + back[i]; }
+    std::vector<int> front, back;
+  };
+
+  /// The points at most `open_piece_rings` graph edges from a marked one.
+  std::vector<char> within_rings(std::vector<char> marked) const
+  {
+    std::vector<char> grown;
+    for (std::size_t ring = 0; ring < open_piece_rings; ++ring)
+    {
+      grown = marked;
+      for (std::size_t i = 0; i < marked.size(); ++i)
+        for (const std::size_t* j = m_graph.begin(i); j != m_graph.end(i) && !grown[i]; ++j)
+          grown[i] = marked[*j];
+      marked.swap(grown);
+    }
+    return marked;
+  }
+
   /// Centroid and normal of the least-squares plane of each piece, the normal
   /// turned to +z (then +y, then +x on a tie).
   void mean_planes(std::size_t number_of_components)
@@ -144,9 +195,11 @@ private:
 
   const std::vector<Point>& m_points;
   const std::vector<Vector>& m_normals;
+  const Neighbor_graph& m_graph;
   const std::vector<std::size_t>& m_component;
   const std::vector<Point>& m_viewpoints;
-  std::vector<int> m_front, m_back, m_upper_facing;
+  Sides m_directly, m_around;
+  std::vector<int> m_upper_facing;
   std::vector<Point> m_centroid;
   std::vector<Vector> m_plane_normal;
 };

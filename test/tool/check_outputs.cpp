@@ -89,6 +89,25 @@ std::string str(const Point& p)
   return os.str();
 }
 
+/// For each point of `output`, in order, the index in `reference` of the same
+/// point, each after the previous one's: OUTPUT kept some of REFERENCE's
+/// points in REFERENCE's order. An error message when it did not, else empty.
+std::string kept_in_order(const std::vector<Point>& reference, const Point_set& output,
+                          std::vector<std::size_t>& kept)
+{
+  kept.clear();
+  std::size_t j = 0;
+  for (auto it = output.begin(); it != output.end(); ++it, ++j)
+  {
+    while (j < reference.size() && !same_point(reference[j], output.point(*it)))
+      ++j;
+    if (j == reference.size())
+      return "output point " + str(output.point(*it)) + " is not in the reference, in its order";
+    kept.push_back(j);
+  }
+  return std::string();
+}
+
 /// When `name` is a property of type T in `reference`: "" if `output` has it
 /// with the same values, else what differs. "-" when `reference` has no such T property.
 template <typename T>
@@ -188,19 +207,18 @@ int check_points(int argc, char** argv)
   }
   if (subset) // the reference points that OUTPUT kept, in order
   {
-    std::vector<Point> kept;
+    std::vector<std::size_t> kept;
+    const std::string error = kept_in_order(expected_points, output, kept);
+    if (!error.empty())
+      return fail(error);
+    std::vector<Point> kept_points;
     std::vector<bool> kept_orientable;
-    std::size_t j = 0;
-    for (auto it = output.begin(); it != output.end(); ++it, ++j)
+    for (std::size_t j : kept)
     {
-      while (j < expected_points.size() && !same_point(expected_points[j], output.point(*it)))
-        ++j;
-      if (j == expected_points.size())
-        return fail("output point " + str(output.point(*it)) + " is not in the reference, in its order");
-      kept.push_back(expected_points[j]);
+      kept_points.push_back(expected_points[j]);
       kept_orientable.push_back(expected_orientable[j]);
     }
-    expected_points.swap(kept);
+    expected_points.swap(kept_points);
     expected_orientable.swap(kept_orientable);
   }
   if (output.size() != expected_points.size())
@@ -275,16 +293,16 @@ int check_normals(int argc, char** argv)
   if (!subset && output.size() != reference.size())
     return fail("output has " + std::to_string(output.size()) + " points, expected " +
                 std::to_string(reference.size()));
-  std::size_t agreeing = 0;
-  auto r = reference.begin();
-  for (auto it = output.begin(); it != output.end(); ++it, ++r)
-  {
-    while (subset && r != reference.end() && !same_point(output.point(*it), reference.point(*r)))
-      ++r;
-    if (r == reference.end() || !same_point(output.point(*it), reference.point(*r)))
-      return fail("output point " + str(output.point(*it)) + " is not in the reference, in its order");
-    agreeing += output.normal(*it) * reference.normal(*r) > 0. ? 1 : 0;
-  }
+  std::vector<Point> reference_points;
+  for (Point_set::Index r : reference)
+    reference_points.push_back(reference.point(r));
+  std::vector<std::size_t> kept; // with as many points as REFERENCE, its points in its order
+  const std::string error = kept_in_order(reference_points, output, kept);
+  if (!error.empty())
+    return fail(error);
+  std::size_t agreeing = 0, i = 0;
+  for (auto it = output.begin(); it != output.end(); ++it, ++i)
+    agreeing += output.normal(*it) * reference.normal(*(reference.begin() + kept[i])) > 0. ? 1 : 0;
   const double agreement = output.size() > 0 ? double(agreeing) / double(output.size()) : 0.;
   if (agreement < min_agreement)
     return fail("normals on the reference's side " + std::to_string(agreement) + " below " +

@@ -26,6 +26,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/undecided_pieces.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/solved_subset.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/spatial_order.h>
 
 #include <CGAL/tags.h>
 
@@ -229,31 +230,35 @@ bool orient_orientable_points(const Orientable_input& input, const Settings& set
     normalized.push_back(frame.to_normalized(c[0], c[1], c[2]));
   Visibility_setup visibility = normalized_visibility(settings, frame);
 
-  // Steps 2-7, on a subset of a large set (solved_subset.h).
+  // Steps 2-7, on a subset of a large set (solved_subset.h), in Hilbert order (spatial_order.h).
   const std::vector<std::size_t> solved =
     solved_subset(unique_coordinates, settings.maximum_number_of_solved_points);
   const bool all_solved = solved.size() == locations;
-  std::vector<Point> subset_points;
-  std::vector<Vector> subset_normals;
-  for (std::size_t i = 0; !all_solved && i < solved.size(); ++i)
+  const std::vector<std::size_t> order = hilbert_order<ConcurrencyTag>(in_order(normalized, solved));
+  const std::vector<std::size_t> solved_in_order = in_order(solved, order);
+  for (std::size_t i = 0; !unique_sensors.empty() && i < solved_in_order.size(); ++i)
   {
-    subset_points.push_back(normalized[solved[i]]);
-    subset_normals.push_back(unique_normals[solved[i]]);
-  }
-  for (std::size_t i = 0; !unique_sensors.empty() && i < solved.size(); ++i)
-  {
-    const std::array<double, 3>& c = unique_sensors[solved[i]];
+    const std::array<double, 3>& c = unique_sensors[solved_in_order[i]];
     visibility.sensors.push_back(frame.to_normalized(c[0], c[1], c[2]));
   }
+  // The stages are observed in the order of `solved`, as the caller gave the points.
+  Settings ordered_settings = settings;
+  if (settings.observe)
+    ordered_settings.observe = [&](const char* stage, const std::vector<Point>& where,
+                                   const std::vector<Vector>& normals) {
+      settings.observe(stage, back_from_order(where, order), back_from_order(normals, order));
+    };
   // Progress: solving takes most of a large set's time, carrying the rest.
   const double solving_share = all_solved ? 1. : 0.9;
   const Progress solving_progress{[&](double done) { return settings.progress.report(solving_share * done); }};
-  std::vector<Vector> solved_oriented;
-  std::vector<int> solved_votes;
-  if (!orient_normalized<ConcurrencyTag>(all_solved ? normalized : subset_points,
-                                         all_solved ? unique_normals : subset_normals, settings, visibility,
-                                         solver_traits, solving_progress, solved_oriented, solved_votes))
+  std::vector<Vector> ordered_oriented;
+  std::vector<int> ordered_votes;
+  if (!orient_normalized<ConcurrencyTag>(in_order(normalized, solved_in_order),
+                                         in_order(unique_normals, solved_in_order), ordered_settings, visibility,
+                                         solver_traits, solving_progress, ordered_oriented, ordered_votes))
     return false;
+  const std::vector<Vector> solved_oriented = back_from_order(ordered_oriented, order);
+  const std::vector<int> solved_votes = back_from_order(ordered_votes, order);
   std::vector<Vector> unique_oriented;
   std::vector<int> unique_votes;
   if (!carry_orientation<ConcurrencyTag>(

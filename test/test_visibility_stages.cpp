@@ -218,6 +218,91 @@ TEST(HiddenPointRemoval, DegenerateSetsDoNotThrow)
   EXPECT_EQ(visible.size(), 3u);
 }
 
+TEST(HiddenPointRemoval, TheFilteredDistanceComparisonAnswersAsTheExactOne)
+{
+  // Random planes and points from 1e-120 to 1e120, points rounded onto the
+  // plane (where the filter cannot decide), repeated points, points a hair
+  // off the plane: wherever the filter answers, it answers as CGAL's exact
+  // predicate.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  const internal::Hull_traits traits;
+  const internal::Hull_traits::Less_signed_distance_to_plane_3 filtered =
+    traits.less_signed_distance_to_plane_3_object();
+  const internal::Kernel::Less_signed_distance_to_plane_3 exact;
+  std::size_t cases = 0, smaller = 0, mismatches = 0;
+  for (double scale : {1e-120, 1e-98, 1e-10, 1., 1e10, 1e101, 1e120})
+    for (int t = 0; t < 20000; ++t)
+    {
+      const auto random_point = [&] {
+        return Point(scale * unit(random), scale * unit(random), scale * unit(random));
+      };
+      const Point a = random_point(), b = random_point(), c = random_point();
+      const auto on_plane = [&] {
+        const double s = unit(random), u = unit(random);
+        return a + s * (b - a) + u * (c - a);
+      };
+      Point p = random_point(), q = random_point();
+      if (t % 4 == 1)
+      {
+        p = on_plane();
+        q = on_plane();
+      }
+      else if (t % 4 == 2)
+        q = p;
+      else if (t % 4 == 3)
+      {
+        p = on_plane();
+        q = p + 1e-15 * CGAL::cross_product(b - a, c - a) / scale;
+      }
+      const bool expected = exact(a, b, c, p, q);
+      mismatches += filtered(traits.construct_plane_3_object()(a, b, c), p, q) != expected;
+      smaller += expected;
+      ++cases;
+    }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_GT(smaller, cases / 10);
+  EXPECT_LT(smaller, cases - cases / 10);
+}
+
+TEST(HiddenPointRemoval, TheHullTraitsFindTheVerticesOfCgalsOwnHull)
+{
+  // Random points, a sphere's sample (all on the hull), a cube's surface grid
+  // (many coplanar points: exact ties) and the flipped points of a view.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<std::vector<Point> > sets(4);
+  for (int t = 0; t < 5000; ++t)
+    sets[0].emplace_back(unit(random), unit(random), unit(random));
+  sets[1] = shapes::sphere(3000, Point(0, 0, 0), 1., 6).points;
+  for (int x = 0; x <= 12; ++x)
+    for (int y = 0; y <= 12; ++y)
+      for (int z = 0; z <= 12; ++z)
+        if (x % 12 == 0 || y % 12 == 0 || z % 12 == 0)
+          sets[2].emplace_back(x, y, z);
+  const Point viewpoint(0, 0, 3);
+  for (const Point& p : shapes::sphere(3000, Point(0, 0, 0), 0.5, 4).points)
+  {
+    const Vector q = p - viewpoint;
+    const double length = std::sqrt(q.squared_length());
+    sets[3].push_back(CGAL::ORIGIN + (2. * 35. / length - 1.) * q);
+  }
+  for (const std::vector<Point>& points : sets)
+  {
+    std::vector<std::size_t> indices(points.size()), ours, cgal;
+    std::iota(indices.begin(), indices.end(), std::size_t(0));
+    CGAL::extreme_points_3(
+      indices, std::back_inserter(ours),
+      CGAL::make_extreme_points_traits_adapter(CGAL::make_property_map(points), internal::Hull_traits()));
+    CGAL::extreme_points_3(indices, std::back_inserter(cgal),
+                           CGAL::make_extreme_points_traits_adapter(CGAL::make_property_map(points)));
+    std::sort(ours.begin(), ours.end());
+    std::sort(cgal.begin(), cgal.end());
+    EXPECT_EQ(ours, cgal);
+    EXPECT_GE(ours.size(), 8u);
+  }
+}
+
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursNear)
 {
   std::mt19937 random(9);

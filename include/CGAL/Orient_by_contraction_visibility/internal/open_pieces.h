@@ -26,7 +26,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <CGAL/assertions.h>
+
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace CGAL {
@@ -60,50 +63,43 @@ constexpr double neighbourhood_grazing_cosine = 0.7;
 /// moves along its normals) toward the side it faces is turned around.
 constexpr double concave_share = 0.1;
 
-/// Counts, while the views are voted, from which side the views see each
-/// point, and the facing votes of the views on the upper side of each piece.
+/// Records, while the views are voted, which views see each point, then
+/// counts from which side they see it, and the facing votes of the views on
+/// the upper side of each piece.
 class Sides_seen
 {
+  /// One bit per view: the viewcube has at most 26.
+  typedef std::uint32_t View_set;
+
 public:
+  static constexpr std::size_t maximum_number_of_views = 32;
+
   Sides_seen(const std::vector<Point>& points, const std::vector<Vector>& normals, const Neighbor_graph& graph,
              const std::vector<std::size_t>& component, std::size_t number_of_components,
              const std::vector<Point>& viewpoints)
     : m_points(points), m_normals(normals), m_graph(graph), m_component(component), m_viewpoints(viewpoints),
-      m_directly(points.size()), m_around(points.size()), m_upper_facing(points.size(), 0)
+      m_seen_by(points.size(), 0), m_directly(points.size()), m_around(points.size()),
+      m_upper_facing(points.size(), 0)
   {
+    CGAL_precondition(viewpoints.size() <= maximum_number_of_views);
     mean_planes(number_of_components);
   }
 
   /// One view's visibility of P then S (as visibility_votes() marks it): a
-  /// point is seen when p_i or s_i is; its neighbourhood is seen when a
-  /// point at most `open_piece_rings` graph edges away is.
+  /// point is seen when p_i or s_i is.
   void add_view(std::size_t view, const std::vector<char>& visible)
   {
     const std::size_t n = m_points.size();
-    const Point& viewpoint = m_viewpoints[view];
-    std::vector<char> seen(n);
+    const View_set bit = View_set(1) << view;
     for (std::size_t i = 0; i < n; ++i)
-      seen[i] = visible[i] || visible[n + i];
-    const std::vector<char> around = within_rings(seen);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (!around[i])
-        continue;
-      const Vector to_view = viewpoint - m_points[i];
-      const double length = std::sqrt(to_view.squared_length());
-      const double cosine = length > 0. ? m_normals[i] * to_view / length : 0.;
-      if (seen[i])
-        m_directly.add(i, cosine, grazing_cosine);
-      m_around.add(i, cosine, neighbourhood_grazing_cosine);
-      const std::size_t c = m_component[i];
-      if (m_plane_normal[c] * (viewpoint - m_centroid[c]) > 0.)
-        m_upper_facing[i] += cosine > 0. ? 1 : (cosine < 0. ? -1 : 0);
-    }
+      if (visible[i] || visible[n + i])
+        m_seen_by[i] |= bit;
   }
 
-  /// The pieces seen from both sides.
-  std::vector<char> open_pieces() const
+  /// The pieces seen from both sides, once every view is added.
+  std::vector<char> open_pieces()
   {
+    count_sides();
     const std::size_t number_of_components = m_centroid.size();
     std::vector<double> behind(number_of_components, 0.), seen(number_of_components, 0.);
     for (std::size_t i = 0; i < m_points.size(); ++i)
@@ -118,8 +114,9 @@ public:
     return open;
   }
 
-  /// On the points of open pieces, `weight` times the facing votes of the
-  /// views on the piece's upper side replace the side votes.
+  /// On the points of the pieces that open_pieces() found open, `weight`
+  /// times the facing votes of the views on the piece's upper side replace
+  /// the side votes.
   void vote_from_upper_side(const std::vector<char>& open, double weight, std::vector<double>& side) const
   {
     for (std::size_t i = 0; i < side.size(); ++i)
@@ -143,19 +140,43 @@ private:
     std::vector<int> front, back;
   };
 
-  /// The points at most `open_piece_rings` graph edges from a marked one.
-  std::vector<char> within_rings(std::vector<char> marked) const
+  /// Each point's sides as its own views see it (`m_directly`) and as the
+  /// views that see it or a point at most `open_piece_rings` graph edges away
+  /// see it (`m_around`, and the upper views' facing votes).
+  void count_sides()
   {
-    std::vector<char> grown;
+    const std::size_t n = m_points.size();
+    std::vector<View_set> around = m_seen_by, grown(n);
     for (std::size_t ring = 0; ring < open_piece_rings; ++ring)
     {
-      grown = marked;
-      for (std::size_t i = 0; i < marked.size(); ++i)
-        for (const std::size_t* j = m_graph.begin(i); j != m_graph.end(i) && !grown[i]; ++j)
-          grown[i] = marked[*j];
-      marked.swap(grown);
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        grown[i] = around[i];
+        for (const std::size_t* j = m_graph.begin(i); j != m_graph.end(i); ++j)
+          grown[i] |= around[*j];
+      }
+      around.swap(grown);
     }
-    return marked;
+    std::vector<View_set> upper_views(m_centroid.size(), 0);
+    for (std::size_t c = 0; c < m_centroid.size(); ++c)
+      for (std::size_t view = 0; view < m_viewpoints.size(); ++view)
+        if (m_plane_normal[c] * (m_viewpoints[view] - m_centroid[c]) > 0.)
+          upper_views[c] |= View_set(1) << view;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t view = 0; view < m_viewpoints.size(); ++view)
+      {
+        const View_set bit = View_set(1) << view;
+        if (!(around[i] & bit))
+          continue;
+        const Vector to_view = m_viewpoints[view] - m_points[i];
+        const double length = std::sqrt(to_view.squared_length());
+        const double cosine = length > 0. ? m_normals[i] * to_view / length : 0.;
+        if (m_seen_by[i] & bit)
+          m_directly.add(i, cosine, grazing_cosine);
+        m_around.add(i, cosine, neighbourhood_grazing_cosine);
+        if (upper_views[m_component[i]] & bit)
+          m_upper_facing[i] += cosine > 0. ? 1 : (cosine < 0. ? -1 : 0);
+      }
   }
 
   /// Centroid and normal of the least-squares plane of each piece, the normal
@@ -198,6 +219,7 @@ private:
   const Neighbor_graph& m_graph;
   const std::vector<std::size_t>& m_component;
   const std::vector<Point>& m_viewpoints;
+  std::vector<View_set> m_seen_by; // the views that see each point directly
   Sides m_directly, m_around;
   std::vector<int> m_upper_facing;
   std::vector<Point> m_centroid;

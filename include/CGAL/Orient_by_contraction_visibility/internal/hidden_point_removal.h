@@ -27,7 +27,6 @@
 #include <boost/type_traits/integral_constant.hpp>
 
 #include <algorithm>
-
 #include <cmath>
 #include <exception>
 #include <iterator>
@@ -57,9 +56,9 @@ struct Hull_traits : public CGAL::Convex_hull_traits_3<Kernel, CGAL::Default, CG
       const double ux = h.q().x() - h.p().x(), uy = h.q().y() - h.p().y(), uz = h.q().z() - h.p().z();
       const double vx = h.r().x() - h.p().x(), vy = h.r().y() - h.p().y(), vz = h.r().z() - h.p().z();
       const double wx = p.x() - q.x(), wy = p.y() - q.y(), wz = p.z() - q.z();
-      double max_x = (std::max)({std::abs(ux), std::abs(vx), std::abs(wx)});
-      double max_y = (std::max)({std::abs(uy), std::abs(vy), std::abs(wy)});
-      double max_z = (std::max)({std::abs(uz), std::abs(vz), std::abs(wz)});
+      const double max_x = (std::max)({std::abs(ux), std::abs(vx), std::abs(wx)});
+      const double max_y = (std::max)({std::abs(uy), std::abs(vy), std::abs(wy)});
+      const double max_z = (std::max)({std::abs(uz), std::abs(vz), std::abs(wz)});
       const double det = CGAL::determinant(ux, uy, uz, vx, vy, vz, wx, wy, wz);
       const double eps = 5.1107127829973299e-15 * max_x * max_y * max_z;
       const double smallest = (std::min)({max_x, max_y, max_z});
@@ -82,6 +81,39 @@ struct Hull_traits : public CGAL::Convex_hull_traits_3<Kernel, CGAL::Default, CG
     return Less_signed_distance_to_plane_3();
   }
 };
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+
+namespace Convex_hull_3 {
+namespace internal {
+
+/// Declared before any hull is built (the first use instantiates it): the
+/// test of a side of a face's plane that CGAL specialises for its own
+/// hull traits of Epick (precomputed minors, a semi-static filter) serves
+/// Hull_traits, whose planes and points are those of its base.
+template <>
+class Is_on_positive_side_of_plane_3<Orient_by_contraction_visibility::internal::Hull_traits, boost::false_type>
+  : public Is_on_positive_side_of_plane_3<Orient_by_contraction_visibility::internal::Hull_traits::Base,
+                                          boost::true_type>
+{
+  typedef Orient_by_contraction_visibility::internal::Hull_traits Traits;
+  typedef Is_on_positive_side_of_plane_3<Traits::Base, boost::true_type> Base;
+
+public:
+  typedef Base::Protector Protector;
+
+  Is_on_positive_side_of_plane_3(const Traits& traits, const Traits::Point_3& p, const Traits::Point_3& q,
+                                 const Traits::Point_3& r)
+    : Base(traits, p, q, r)
+  {}
+};
+
+} // namespace internal
+} // namespace Convex_hull_3
+
+namespace Orient_by_contraction_visibility {
+namespace internal {
 
 /// Sets visible[i] to 1 for the points visible from `viewpoint`, 0 for the
 /// others. R = (largest |q|) * 10^radius_exponent (gamma). A point at the
@@ -134,32 +166,6 @@ inline bool mark_visible_points(const std::vector<Point>& points, const Point& v
 
 } // namespace internal
 } // namespace Orient_by_contraction_visibility
-
-namespace Convex_hull_3 {
-namespace internal {
-
-/// The test of a side of a face's plane that CGAL specialises for its own
-/// hull traits of Epick (precomputed minors, a semi-static filter) serves
-/// Hull_traits, whose planes and points are those of its base.
-template <>
-class Is_on_positive_side_of_plane_3<Orient_by_contraction_visibility::internal::Hull_traits, boost::false_type>
-  : public Is_on_positive_side_of_plane_3<Orient_by_contraction_visibility::internal::Hull_traits::Base,
-                                          boost::true_type>
-{
-  typedef Orient_by_contraction_visibility::internal::Hull_traits Traits;
-  typedef Is_on_positive_side_of_plane_3<Traits::Base, boost::true_type> Base;
-
-public:
-  typedef Base::Protector Protector;
-
-  Is_on_positive_side_of_plane_3(const Traits& traits, const Traits::Point_3& p, const Traits::Point_3& q,
-                                 const Traits::Point_3& r)
-    : Base(traits, p, q, r)
-  {}
-};
-
-} // namespace internal
-} // namespace Convex_hull_3
 } // namespace CGAL
 
 #endif

@@ -208,8 +208,8 @@ namespace CGAL {
                       symmetric positive definite matrices}
        \cgalParamDefault{`Eigen::SimplicialLDLT` while its factor keeps at most 80 non-zeros per
                          row (clean, surface-like neighbourhoods), else
-                         `Eigen::ConjugateGradient` with `Eigen::IncompleteCholesky` on the
-                         points' Hilbert order (`Eigen::NaturalOrdering`), tolerance
+                         `Eigen::ConjugateGradient` with a zero-fill incomplete Cholesky
+                         preconditioner on the points' Hilbert order, tolerance
                          10^-4: with noise the factor fills in; a neighbourhood graph whose
                          edges leave the tangent planes by a mean slope above 0.2 goes to
                          conjugate gradients at once (doc/tuning.md, "Sparse solver")}

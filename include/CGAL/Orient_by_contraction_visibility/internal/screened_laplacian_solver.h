@@ -18,6 +18,7 @@
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
 
+#include <CGAL/Orient_by_contraction_visibility/internal/incomplete_cholesky.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -274,12 +275,13 @@ struct Default_sparse_linear_solver
 {};
 
 /// The default: Eigen's SimplicialLDLT while its factor has at most
-/// `maximum_factor_fill` non-zeros per row, else conjugate gradients with an
-/// incomplete Cholesky preconditioner to a relative tolerance of `tolerance`
-/// on the correction (see Screened_laplacian_solver). The preconditioner keeps
-/// the points' order, a Hilbert order (spatial_order.h), instead of a minimum
-/// degree ordering: no ordering to compute per system, a factor whose rows
-/// follow the points in memory, and about as many iterations. A graph whose edges
+/// `maximum_factor_fill` non-zeros per row, else conjugate gradients with a
+/// zero-fill incomplete Cholesky preconditioner (incomplete_cholesky.h) to a
+/// relative tolerance of `tolerance` on the correction (see
+/// Screened_laplacian_solver). The preconditioner keeps the points' order, a
+/// Hilbert order (spatial_order.h), instead of a minimum degree ordering: no
+/// ordering to compute per system, a factor whose rows follow the points in
+/// memory, and about as many iterations. A graph whose edges
 /// leave the tangent planes by a mean slope above `thick_edge_slope` (see
 /// mean_edge_slope()) gets conjugate gradients without the factor's analysis:
 /// on the samples measured its factor had over 110 non-zeros per row.
@@ -287,8 +289,7 @@ class Default_screened_laplacian_solver
 {
   typedef CGAL::Eigen_solver_traits<Sized_simplicial_ldlt> Direct;
   typedef CGAL::Eigen_solver_traits<
-    Eigen::ConjugateGradient<Sparse_matrix, Eigen::Lower | Eigen::Upper,
-                             Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int> > > >
+    Eigen::ConjugateGradient<Sparse_matrix, Eigen::Lower | Eigen::Upper, Zero_fill_incomplete_cholesky> >
     Iterative;
 
 public:

@@ -1,0 +1,169 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The preconditioner of the default conjugate gradients: an incomplete
+// Cholesky factor with the pattern of the matrix itself (zero fill). Eigen's
+// IncompleteCholesky computes every fill entry of a column through linked
+// lists before keeping the largest, and restarts from a zero diagonal shift
+// for every matrix; on the screened systems, which differ only in their
+// diagonal, it took 0.09-0.13 s per system at 30,000 points, more than the
+// iterations of two of the three (doc/tuning.md, "Sparse solver").
+
+#ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_INCOMPLETE_CHOLESKY_H
+#define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_INCOMPLETE_CHOLESKY_H
+
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Orient_by_contraction_visibility {
+namespace internal {
+
+/// A preconditioner for Eigen's ConjugateGradient (the interface of Eigen's
+/// own): S L L^T S ~ A, where S scales A to a unit diagonal and L is the
+/// Cholesky factor of S A S + shift I computed on the lower triangle of A's
+/// own pattern. A pivot at or below zero restarts the factorisation with the
+/// shift doubled from 0.001, as Eigen's IncompleteCholesky does; the next
+/// matrix starts from the shift that worked, since the systems of one run
+/// differ only in their diagonal. The matrix must store every diagonal entry
+/// and keep each column's rows sorted (Eigen's compressed format).
+class Zero_fill_incomplete_cholesky
+{
+public:
+  template <typename MatrixType>
+  Zero_fill_incomplete_cholesky& analyzePattern(const MatrixType&)
+  {
+    return *this;
+  }
+
+  template <typename MatrixType>
+  Zero_fill_incomplete_cholesky& compute(const MatrixType& matrix)
+  {
+    return factorize(matrix);
+  }
+
+  template <typename MatrixType>
+  Zero_fill_incomplete_cholesky& factorize(const MatrixType& matrix)
+  {
+    m_info = Eigen::NumericalIssue;
+    if (!scaled_lower_triangle(matrix))
+      return *this;
+    const Sparse_matrix scaled = m_factor;
+    std::vector<int> position(std::size_t(scaled.cols()), -1);
+    for (int attempt = 0; attempt < maximum_attempts; ++attempt)
+    {
+      if (factorize_with_shift(position))
+      {
+        m_info = Eigen::Success;
+        return *this;
+      }
+      m_factor = scaled;
+      m_shift = (std::max)(first_shift, 2. * m_shift);
+    }
+    m_shift = 0.;
+    return *this;
+  }
+
+  /// S (L L^T)^-1 S b.
+  template <typename Rhs>
+  Eigen::VectorXd solve(const Rhs& b) const
+  {
+    Eigen::VectorXd x = m_scale.cwiseProduct(b);
+    m_factor.triangularView<Eigen::Lower>().solveInPlace(x);
+    m_factor.transpose().triangularView<Eigen::Upper>().solveInPlace(x);
+    return m_scale.cwiseProduct(x);
+  }
+
+  Eigen::ComputationInfo info() const { return m_info; }
+  Eigen::Index rows() const { return m_factor.rows(); }
+  Eigen::Index cols() const { return m_factor.cols(); }
+  /// The diagonal shift of the last factorisation.
+  double shift() const { return m_shift; }
+
+private:
+  typedef Eigen::SparseMatrix<double> Sparse_matrix;
+  static constexpr double first_shift = 1e-3;
+  // The last shift, 0.001 * 2^29, makes a unit-diagonal positive definite matrix (|a_ij| <= 1)
+  // with up to 500,000 entries per column diagonally dominant, where no pivot fails.
+  static constexpr int maximum_attempts = 31;
+
+  /// m_factor = the lower triangle of S A S; false without a positive diagonal.
+  template <typename MatrixType>
+  bool scaled_lower_triangle(const MatrixType& matrix)
+  {
+    const Eigen::Index n = matrix.cols();
+    m_scale.resize(n);
+    Eigen::Index lower_entries = 0;
+    for (Eigen::Index j = 0; j < n; ++j)
+    {
+      m_scale(j) = 0.;
+      for (typename MatrixType::InnerIterator it(matrix, j); it; ++it)
+        if (it.row() >= j)
+        {
+          ++lower_entries;
+          if (it.row() == j && it.value() > 0. && std::isfinite(it.value()))
+            m_scale(j) = 1. / std::sqrt(it.value());
+        }
+      if (!(m_scale(j) > 0.))
+        return false;
+    }
+    m_factor.resize(n, n);
+    m_factor.reserve(lower_entries);
+    for (Eigen::Index j = 0; j < n; ++j)
+    {
+      m_factor.startVec(j);
+      for (typename MatrixType::InnerIterator it(matrix, j); it; ++it)
+        if (it.row() >= j)
+          m_factor.insertBack(it.row(), j) = m_scale(it.row()) * it.value() * m_scale(j);
+    }
+    m_factor.finalize();
+    return true;
+  }
+
+  /// Right-looking: column k, once scaled by its pivot, updates the later
+  /// columns of its pattern where their own pattern has the entry. `position`
+  /// is all -1 on entry and on return.
+  bool factorize_with_shift(std::vector<int>& position)
+  {
+    double* value = m_factor.valuePtr();
+    const int* row = m_factor.innerIndexPtr();
+    const int* start = m_factor.outerIndexPtr();
+    for (Eigen::Index k = 0; k < m_factor.cols(); ++k)
+    {
+      // Each column's first lower entry is its diagonal (checked by scaled_lower_triangle).
+      const double pivot = value[start[k]] + m_shift;
+      if (!(pivot > 0.))
+        return false;
+      const double root = std::sqrt(pivot);
+      value[start[k]] = root;
+      for (int a = start[k] + 1; a < start[k + 1]; ++a)
+        value[a] /= root;
+      for (int a = start[k] + 1; a < start[k + 1]; ++a)
+      {
+        const int j = row[a];
+        for (int b = start[j]; b < start[j + 1]; ++b)
+          position[std::size_t(row[b])] = b;
+        for (int c = a; c < start[k + 1]; ++c)
+          if (position[std::size_t(row[c])] >= 0)
+            value[position[std::size_t(row[c])]] -= value[c] * value[a];
+        for (int b = start[j]; b < start[j + 1]; ++b)
+          position[std::size_t(row[b])] = -1;
+      }
+    }
+    return true;
+  }
+
+  Sparse_matrix m_factor;
+  Eigen::VectorXd m_scale;
+  double m_shift = 0.;
+  Eigen::ComputationInfo m_info = Eigen::Success;
+};
+
+} // namespace internal
+} // namespace Orient_by_contraction_visibility
+} // namespace CGAL
+
+#endif

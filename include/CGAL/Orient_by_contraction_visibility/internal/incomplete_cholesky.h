@@ -7,7 +7,7 @@
 // lists before keeping the largest, and restarts from a zero diagonal shift
 // for every matrix; on the screened systems, which differ only in their
 // diagonal, it took 0.09-0.13 s per system at 30,000 points, more than the
-// iterations of two of the three (doc/tuning.md, "Sparse solver").
+// iterations of two of the three (doc/tuning.md, "The preconditioner").
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_INCOMPLETE_CHOLESKY_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_INCOMPLETE_CHOLESKY_H

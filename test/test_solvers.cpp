@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sparse solvers of the screened systems (screened_laplacian_solver.h)
-// and their preconditioner (incomplete_cholesky.h), the views' samples of the hidden point removal (visibility_voting.h), and
-// the smoothing's skipped scales, each on its own on analytic shapes.
+// and their preconditioner (incomplete_cholesky.h), the views' samples of
+// the hidden point removal (visibility_voting.h), and the smoothing's skipped
+// scales, each on its own on analytic shapes.
 
 #include "shapes.h"
 

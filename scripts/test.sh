@@ -3,10 +3,10 @@
 #   0. every C++ file laid out as .clang-format says (scripts/check_format.sh);
 #   1. everything built in Release, every ctest case;
 #   2. the orienter's tests (stages, solvers, bad and hostile input, properties, the
-#      small end-to-end cases, the fuzz corpus) built with AddressSanitizer and
+#      small end-to-end cases) built with AddressSanitizer and
 #      UndefinedBehaviorSanitizer, every report fatal;
-#   3. the libFuzzer target on the seed corpus and regressions, for a bounded
-#      number of inputs (FUZZ_RUNS, default 4000; seed FUZZ_SEED, default 1,
+#   3. the libFuzzer target (the same sanitizers) on the seed corpus and the
+#      regressions, then on new inputs, for a bounded number of inputs (FUZZ_RUNS, default 4000; seed FUZZ_SEED, default 1,
 #      so that a run is reproducible), failing on any crash, hang or report.
 # Usage: scripts/test.sh [build folder, default: build]; steps 2 and 3 build
 # into <build folder>-sanitize and <build folder>-fuzz.
@@ -22,17 +22,22 @@ bash scripts/check_format.sh
 echo "== 1/3: Release build, all tests"
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON
 cmake --build "$build" --parallel "$jobs"
-ctest --test-dir "$build" --output-on-failure --timeout 1500
+ctest --test-dir "$build" --parallel "$jobs" --output-on-failure --timeout 1500
 
 echo "== 2/3: the orienter's tests under AddressSanitizer and UndefinedBehaviorSanitizer"
 sanitized="$build-sanitize"
-cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DORIENT_SANITIZE=ON
+# -O1 -g1 (line tables, enough for the reports' stacks) build in half the time
+# of -O2 -g, and the tests run no slower.
+cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  -DBUILD_TESTING=ON -DORIENT_SANITIZE=ON
 cmake --build "$sanitized" --parallel "$jobs" \
   --target test_visibility_stages test_smoothing_stages test_solvers test_bad_input test_properties \
-  test_end_to_end fuzz_replay
-# The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same code.
+  test_end_to_end
+# The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same
+# code. fuzz_replay is not built here: its inputs are step 3's first ones.
 ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$sanitized" --output-on-failure --timeout 1500 -L orienter -E '^Data/'
+  ctest --test-dir "$sanitized" --parallel "$jobs" --output-on-failure --timeout 1500 -L orienter \
+  -E '^Data/|^fuzz_replay$'
 
 echo "== 3/3: fuzzing orient_points' reader and the orienter"
 fuzz="$build-fuzz"

@@ -3,11 +3,12 @@
 #   0. every C++ file laid out as .clang-format says (scripts/check_format.sh);
 #   1. everything built in Release, every ctest case;
 #   2. the orienter's tests (stages, solvers, bad and hostile input, properties, the
-#      small end-to-end cases) built with AddressSanitizer and
-#      UndefinedBehaviorSanitizer, every report fatal;
+#      small end-to-end cases) built with AddressSanitizer and UndefinedBehaviorSanitizer,
+#      every report fatal;
 #   3. the libFuzzer target (the same sanitizers) on the seed corpus and the
-#      regressions, then on new inputs, for a bounded number of inputs (FUZZ_RUNS, default 4000; seed FUZZ_SEED, default 1,
-#      so that a run is reproducible), failing on any crash, hang or report.
+#      regressions, then on new inputs, for a bounded number of inputs (FUZZ_RUNS,
+#      default 4000; seed FUZZ_SEED, default 1, so that a run is reproducible),
+#      failing on any crash, hang or report.
 # Usage: scripts/test.sh [build folder, default: build]; steps 2 and 3 build
 # into <build folder>-sanitize and <build folder>-fuzz.
 set -euo pipefail

@@ -35,10 +35,9 @@ cmake --build "$sanitized" --parallel "$jobs" \
   --target test_visibility_stages test_smoothing_stages test_solvers test_bad_input test_properties \
   test_end_to_end
 # The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same
-# code. fuzz_replay is not built here: its inputs are step 3's first ones.
+# code. (fuzz_replay's inputs are step 3's first ones.)
 ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$sanitized" --parallel "$jobs" --output-on-failure --timeout 1500 -L orienter \
-  -E '^Data/|^fuzz_replay$'
+  ctest --test-dir "$sanitized" --parallel "$jobs" --output-on-failure --timeout 1500 -L orienter -E '^Data/'
 
 echo "== 3/3: fuzzing orient_points' reader and the orienter"
 fuzz="$build-fuzz"

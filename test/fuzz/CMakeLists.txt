@@ -2,14 +2,15 @@
 # (fuzz_orient_points_input.cpp says what counts as a bug).
 #
 # fuzz_replay, any compiler: runs the seed corpus and the inputs that once
-# crashed (regressions/), as a ctest.
+# crashed (regressions/), as a ctest. Not labelled orienter: under the
+# sanitizers these inputs are the fuzz target's first ones (scripts/test.sh).
 # fuzz_orient_points_input, clang with -DORIENT_FUZZ=ON: the libFuzzer binary
 # (scripts/test.sh runs it for a bounded time).
 set(_fuzz_sources fuzz_orient_points_input.cpp)
 
 # (add_orienter_test: test/CMakeLists.txt.)
 add_orienter_test(fuzz_replay SOURCES ${_fuzz_sources} replay_main.cpp
-  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/examples NO_DATA LABELS orienter
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/examples NO_DATA
   OWN_MAIN ARGS ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 
 if(ORIENT_FUZZ)

@@ -280,13 +280,8 @@ TEST(HiddenPointRemoval, TheHullTraitsFindTheVerticesOfCgalsOwnHull)
       for (int z = 0; z <= 12; ++z)
         if (x % 12 == 0 || y % 12 == 0 || z % 12 == 0)
           sets[2].emplace_back(x, y, z);
-  const Point viewpoint(0, 0, 3);
-  for (const Point& p : shapes::sphere(3000, Point(0, 0, 0), 0.5, 4).points)
-  {
-    const Vector q = p - viewpoint;
-    const double length = std::sqrt(q.squared_length());
-    sets[3].push_back(CGAL::ORIGIN + (2. * 35. / length - 1.) * q);
-  }
+  ASSERT_TRUE(internal::flipped_through_sphere(shapes::sphere(3000, Point(0, 0, 0), 0.5, 4).points, Point(0, 0, 3),
+                                               1., sets[3]));
   for (const std::vector<Point>& points : sets)
   {
     std::vector<std::size_t> indices(points.size()), ours, cgal;
@@ -301,6 +296,60 @@ TEST(HiddenPointRemoval, TheHullTraitsFindTheVerticesOfCgalsOwnHull)
     EXPECT_EQ(ours, cgal);
     EXPECT_GE(ours.size(), 8u);
   }
+}
+
+TEST(HiddenPointRemoval, ThePointsLeftOutOfTheHullAreNeverItsVertices)
+{
+  // The contracted sphere (points and their contracted copies, as the views
+  // see them), a noisy torus, a thin plate, a wavy sheet, a random cloud and
+  // a cube's surface grid (exact ties), seen from the 26 points of the
+  // viewcube, from near the shapes and from inside them: the hull of the
+  // points possible_hull_vertices() keeps has the vertices of the hull of all.
+  const Contracted_sphere contracted = contracted_sphere();
+  std::vector<std::vector<Point> > sets(6);
+  sets[0] = contracted.sphere.points;
+  sets[0].insert(sets[0].end(), contracted.contracted.begin(), contracted.contracted.end());
+  sets[1] = shapes::torus(4000, Point(0, 0, 0), 0.6, 0.2, 3).points;
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  for (Point& p : sets[1])
+    p = p + 0.01 * Vector(unit(random), unit(random), unit(random));
+  sets[2] = shapes::plate(4000, 0.02, 4).points;
+  sets[3] = shapes::wavy_sheet(4000, 0.1, 0.01, 5).points;
+  for (int t = 0; t < 4000; ++t)
+    sets[4].emplace_back(unit(random), unit(random), unit(random));
+  for (int x = 0; x <= 20; ++x)
+    for (int y = 0; y <= 20; ++y)
+      for (int z = 0; z <= 20; ++z)
+        if (x % 20 == 0 || y % 20 == 0 || z % 20 == 0)
+          sets[5].emplace_back(0.05 * x - 0.5, 0.05 * y - 0.5, 0.05 * z - 0.5);
+  std::vector<Point> viewpoints = internal::viewcube_viewpoints(26);
+  viewpoints.emplace_back(0.1, 0.2, 0.95);
+  viewpoints.emplace_back(0.01, 0.02, 0.03);
+  const auto hull_vertices = [](const std::vector<Point>& flipped, std::vector<std::size_t> indices) {
+    indices.push_back(flipped.size() - 1); // the viewpoint, at the origin
+    std::vector<std::size_t> vertices;
+    CGAL::extreme_points_3(
+      indices, std::back_inserter(vertices),
+      CGAL::make_extreme_points_traits_adapter(CGAL::make_property_map(flipped), internal::Hull_traits()));
+    std::sort(vertices.begin(), vertices.end());
+    return vertices;
+  };
+  for (std::size_t set = 0; set < sets.size(); ++set)
+    for (std::size_t view = 0; view < viewpoints.size(); ++view)
+    {
+      const std::vector<Point>& points = sets[set];
+      std::vector<Point> flipped;
+      ASSERT_TRUE(internal::flipped_through_sphere(points, viewpoints[view], 1., flipped));
+      std::vector<std::size_t> all(points.size());
+      std::iota(all.begin(), all.end(), std::size_t(0));
+      flipped.push_back(CGAL::ORIGIN);
+      const std::vector<std::size_t> kept = internal::possible_hull_vertices(flipped, all);
+      EXPECT_EQ(hull_vertices(flipped, kept), hull_vertices(flipped, all)) << "set " << set << ", view " << view;
+      // The test has something to check: seen from the viewcube, most of the contracted sphere is left out.
+      if (set == 0 && view < 26)
+        EXPECT_LT(kept.size(), all.size() / 2) << "view " << view;
+    }
 }
 
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursNear)

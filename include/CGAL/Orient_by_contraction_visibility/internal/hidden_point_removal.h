@@ -27,6 +27,7 @@
 #include <boost/type_traits/integral_constant.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <iterator>
@@ -115,36 +116,176 @@ public:
 namespace Orient_by_contraction_visibility {
 namespace internal {
 
-/// Sets visible[i] to 1 for the points visible from `viewpoint`, 0 for the
-/// others. R = (largest |q|) * 10^radius_exponent (gamma). A point at the
-/// viewpoint itself is hidden. Returns false, with every point hidden, when
-/// the hull cannot be built (for example all points at the viewpoint).
-inline bool mark_visible_points(const std::vector<Point>& points, const Point& viewpoint, double radius_exponent,
-                                std::vector<char>& visible)
+/// The images q' = q + 2 (R - |q|) q / |q| of the points, q = x - viewpoint,
+/// in the frame whose origin is the viewpoint; R = (largest |q|) *
+/// 10^radius_exponent (gamma). A point at the viewpoint maps to the origin.
+/// False when R is not positive and finite.
+inline bool flipped_through_sphere(const std::vector<Point>& points, const Point& viewpoint, double radius_exponent,
+                                   std::vector<Point>& flipped)
 {
-  visible.assign(points.size(), 0);
+  flipped.clear();
   double largest = 0.;
   for (const Point& p : points)
     largest = (std::max)(largest, std::sqrt(CGAL::squared_distance(p, viewpoint)));
   const double radius = largest * std::pow(10., radius_exponent);
   if (!(largest > 0.) || !std::isfinite(radius))
     return false;
-
-  // Flipped points, then the viewpoint (the origin of the flipped frame).
-  std::vector<Point> flipped;
-  std::vector<std::size_t> candidates;
   flipped.reserve(points.size() + 1);
-  candidates.reserve(points.size() + 1);
-  for (std::size_t i = 0; i < points.size(); ++i)
+  for (const Point& p : points)
   {
-    const Vector q = points[i] - viewpoint;
+    const Vector q = p - viewpoint;
     const double length = std::sqrt(q.squared_length());
     flipped.push_back(CGAL::ORIGIN + (length > 0. ? (2. * radius / length - 1.) : 0.) * q);
-    if (length > 0.)
-      candidates.push_back(i);
   }
+  return true;
+}
+
+/// A point seen from the origin: its vector and that vector's length.
+struct Ray
+{
+  Vector vector;
+  double length;
+};
+
+/// Whether p is strictly inside the tetrahedron of the origin, a, b and c,
+/// by a margin (relative 1e-10) far beyond the rounding of the determinants
+/// (the error bound of CGAL's filter for them is about 5e-15).
+inline bool strictly_inside_tetrahedron_at_origin(const Ray& a, const Ray& b, const Ray& c, const Ray& p)
+{
+  constexpr double margin = 1e-10;
+  const double orientation = CGAL::determinant(a.vector, b.vector, c.vector);
+  if (!(std::abs(orientation) > margin * a.length * b.length * c.length))
+    return false;
+  const double sign = orientation > 0. ? 1. : -1.;
+  // Inside the cone of a, b, c, then on the origin's side of their plane.
+  if (!(sign * CGAL::determinant(a.vector, b.vector, p.vector) > margin * a.length * b.length * p.length) ||
+      !(sign * CGAL::determinant(b.vector, c.vector, p.vector) > margin * b.length * c.length * p.length) ||
+      !(sign * CGAL::determinant(c.vector, a.vector, p.vector) > margin * c.length * a.length * p.length))
+    return false;
+  const Vector u = b.vector - a.vector, v = c.vector - a.vector, w = p.vector - a.vector;
+  return -sign * CGAL::determinant(u, v, w) >
+         margin * std::sqrt(u.squared_length() * v.squared_length() * w.squared_length());
+}
+
+/// Points per cell of the grid of directions in possible_hull_vertices().
+constexpr double points_per_direction_cell = 4.;
+
+/// Of the points `flipped[i]`, i in `indices`, those that may be vertices of
+/// the hull of them and the origin: each point left out is strictly inside a
+/// tetrahedron of the origin and three of the others, so the hull's vertices
+/// are the same, and the exact hull has fewer points to sort out. Seen from
+/// the viewpoint the flipped points form a thin shell (radii 2R - |q|, R ten
+/// times the largest |q|) of which the hull keeps a few per cent. A grid over
+/// the directions (gnomonic coordinates around their mean, within 60 degrees
+/// of it) takes the outermost point of each cell; a point is tested against
+/// the two triangles of the outermost points of the four diagonal neighbours
+/// of its cell, then of the four side neighbours (doc/tuning.md, "Hidden
+/// point removal").
+inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>& flipped,
+                                                       const std::vector<std::size_t>& indices)
+{
+  const std::size_t n = indices.size();
+  std::vector<Ray> rays(n);
+  Vector direction_sum(0., 0., 0.);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    rays[k].vector = flipped[indices[k]] - CGAL::ORIGIN;
+    rays[k].length = std::sqrt(rays[k].vector.squared_length());
+    if (rays[k].length > 0.)
+      direction_sum = direction_sum + rays[k].vector / rays[k].length;
+  }
+  // Directions spread all around the viewpoint leave no shell to grid.
+  const double sum_length = std::sqrt(direction_sum.squared_length());
+  if (!(sum_length > 0.5 * double(n)))
+    return indices;
+  const Vector axis = direction_sum / sum_length;
+  Vector e1 = CGAL::cross_product(axis, std::abs(axis.x()) < 0.6 ? Vector(1., 0., 0.) : Vector(0., 1., 0.));
+  e1 = e1 / std::sqrt(e1.squared_length());
+  const Vector e2 = CGAL::cross_product(axis, e1);
+
+  // Gnomonic coordinates of the rays within 60 degrees of the axis, then their cells.
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::array<double, 2> > projected(n);
+  std::vector<char> gridded(n, 0);
+  double low[2] = {0., 0.}, high[2] = {0., 0.};
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const double t = rays[k].vector * axis;
+    if (!(t > 0.5 * rays[k].length))
+      continue;
+    projected[k] = {{(rays[k].vector * e1) / t, (rays[k].vector * e2) / t}};
+    gridded[k] = 1;
+    for (int c = 0; c < 2; ++c)
+    {
+      low[c] = count ? (std::min)(low[c], projected[k][c]) : projected[k][c];
+      high[c] = count ? (std::max)(high[c], projected[k][c]) : projected[k][c];
+    }
+    ++count;
+  }
+  const long side = long(std::sqrt(double(count) / points_per_direction_cell));
+  if (side < 3 || !(high[0] > low[0]) || !(high[1] > low[1]))
+    return indices;
+  std::vector<std::array<long, 2> > cell(n);
+  std::vector<std::size_t> outermost(std::size_t(side * side), none); // k of the longest ray of each cell
+  for (std::size_t k = 0; k < n; ++k)
+    if (gridded[k])
+    {
+      for (int c = 0; c < 2; ++c)
+        cell[k][c] = (std::min)(side - 1, long(double(side) * (projected[k][c] - low[c]) / (high[c] - low[c])));
+      std::size_t& longest = outermost[std::size_t(cell[k][0] * side + cell[k][1])];
+      if (longest == none || rays[k].length > rays[longest].length)
+        longest = k;
+    }
+  const auto outermost_at = [&](long i, long j) {
+    return i < 0 || j < 0 || i >= side || j >= side ? none : outermost[std::size_t(i * side + j)];
+  };
+  // Below the triangles (a, b, c) and (a, c, d) of the outermost rays of four cells.
+  const auto below = [&](const Ray& p, const std::array<std::size_t, 4>& corners) {
+    for (std::size_t corner : corners)
+      if (corner == none)
+        return false;
+    const Ray &a = rays[corners[0]], &b = rays[corners[1]], &c = rays[corners[2]], &d = rays[corners[3]];
+    return strictly_inside_tetrahedron_at_origin(a, b, c, p) || strictly_inside_tetrahedron_at_origin(a, c, d, p);
+  };
+  std::vector<std::size_t> candidates;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (gridded[k])
+    {
+      const long i = cell[k][0], j = cell[k][1];
+      if (below(rays[k], {{outermost_at(i - 1, j - 1), outermost_at(i + 1, j - 1), outermost_at(i + 1, j + 1),
+                           outermost_at(i - 1, j + 1)}}) ||
+          below(rays[k],
+                {{outermost_at(i - 1, j), outermost_at(i, j - 1), outermost_at(i + 1, j), outermost_at(i, j + 1)}}))
+        continue;
+    }
+    candidates.push_back(indices[k]);
+  }
+  return candidates;
+}
+
+/// Sets visible[i] to 1 for the points visible from `viewpoint`, 0 for the
+/// others: the points whose flipped image (flipped_through_sphere()) is a
+/// vertex of the hull of the flipped points and the viewpoint. A point at the
+/// viewpoint itself is hidden. Returns false, with every point hidden, when
+/// the hull cannot be built (for example all points at the viewpoint).
+inline bool mark_visible_points(const std::vector<Point>& points, const Point& viewpoint, double radius_exponent,
+                                std::vector<char>& visible)
+{
+  visible.assign(points.size(), 0);
+  std::vector<Point> flipped;
+  if (!flipped_through_sphere(points, viewpoint, radius_exponent, flipped))
+    return false;
+  std::vector<std::size_t> images;
+  images.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if ((points[i] - viewpoint).squared_length() > 0.)
+      images.push_back(i);
+  // The viewpoint, the origin of the flipped frame, is a point of the hull.
   const std::size_t viewpoint_index = flipped.size();
   flipped.push_back(CGAL::ORIGIN);
+  std::vector<std::size_t> candidates = possible_hull_vertices(flipped, images);
   candidates.push_back(viewpoint_index);
 
   std::vector<std::size_t> hull_vertices;

@@ -350,6 +350,17 @@ TEST(HiddenPointRemoval, ThePointsLeftOutOfTheHullAreNeverItsVertices)
       if (set == 0 && view < 26)
         EXPECT_LT(kept.size(), all.size() / 2) << "view " << view;
     }
+  // Far beyond the normalized frame's lengths, where the margins could underflow or overflow, none is left out.
+  for (double scale : {1e-60, 1e60})
+  {
+    std::vector<Point> flipped;
+    ASSERT_TRUE(internal::flipped_through_sphere(sets[0], viewpoints[0], 1., flipped));
+    for (Point& p : flipped)
+      p = CGAL::ORIGIN + scale * (p - CGAL::ORIGIN);
+    std::vector<std::size_t> all(flipped.size());
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    EXPECT_EQ(internal::possible_hull_vertices(flipped, all), all) << scale;
+  }
 }
 
 TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursNear)

@@ -12,6 +12,9 @@
 // in interval arithmetic at every call; Hull_traits puts the semi-static
 // filter of CGAL's Orientation_3 in front of it (the same determinant), so
 // the hull, its vertices and every vote stay those of the exact comparison.
+// Before the hull, the flipped points proven strictly inside it are left out
+// (possible_hull_vertices()): the hull keeps a few per cent of them, and its
+// vertices are the same without the others.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_HIDDEN_POINT_REMOVAL_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_HIDDEN_POINT_REMOVAL_H
@@ -187,16 +190,20 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
   const std::size_t n = indices.size();
   std::vector<Ray> rays(n);
   Vector direction_sum(0., 0., 0.);
+  bool lengths_in_range = true;
   for (std::size_t k = 0; k < n; ++k)
   {
     rays[k].vector = flipped[indices[k]] - CGAL::ORIGIN;
     rays[k].length = std::sqrt(rays[k].vector.squared_length());
+    lengths_in_range = lengths_in_range && rays[k].length > 1e-50 && rays[k].length < 1e50;
     if (rays[k].length > 0.)
       direction_sum = direction_sum + rays[k].vector / rays[k].length;
   }
-  // Directions spread all around the viewpoint leave no shell to grid.
+  // Directions spread all around the viewpoint leave no shell to grid; beyond
+  // lengths of 1e-50 to 1e50 the determinants and their margins could
+  // underflow or overflow (from the viewcube, in the normalized frame: 15 to 50).
   const double sum_length = std::sqrt(direction_sum.squared_length());
-  if (!(sum_length > 0.5 * double(n)))
+  if (!lengths_in_range || !(sum_length > 0.5 * double(n)))
     return indices;
   const Vector axis = direction_sum / sum_length;
   Vector e1 = CGAL::cross_product(axis, std::abs(axis.x()) < 0.6 ? Vector(1., 0., 0.) : Vector(0., 1., 0.));

@@ -165,6 +165,54 @@ TEST(ScreenedSolver, ColumnsInParallelGiveTheSerialSolveExactly)
   EXPECT_GT(moved, 0u) << "the smoothing did something";
 }
 
+/// The columns of X iterated together (conjugate_gradient_columns.h), all
+/// three or split as the parallel solve splits them, against Eigen's
+/// ConjugateGradient::solve(), which goes column by column.
+template <typename Preconditioner>
+void expect_columns_together_as_eigen(const internal::Sparse_matrix& matrix, const Eigen::MatrixX3d& b)
+{
+  Eigen::ConjugateGradient<internal::Sparse_matrix, Eigen::Lower | Eigen::Upper, Preconditioner> eigen;
+  eigen.setTolerance(1e-6);
+  eigen.compute(matrix);
+  ASSERT_EQ(eigen.info(), Eigen::Success);
+  const Eigen::MatrixX3d by_eigen = eigen.solve(b);
+  Eigen::MatrixX3d together(b.rows(), 3), split(b.rows(), 3);
+  internal::conjugate_gradient_columns(matrix, b, eigen.preconditioner(), eigen.maxIterations(), eigen.tolerance(),
+                                       {0, 1, 2}, together);
+  internal::conjugate_gradient_columns(matrix, b, eigen.preconditioner(), eigen.maxIterations(), eigen.tolerance(),
+                                       {1}, split);
+  internal::conjugate_gradient_columns(matrix, b, eigen.preconditioner(), eigen.maxIterations(), eigen.tolerance(),
+                                       {0, 2}, split);
+  for (Eigen::Index i = 0; i < b.rows(); ++i)
+    for (Eigen::Index c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(together(i, c), by_eigen(i, c)) << i << ", " << c;
+      EXPECT_EQ(split(i, c), by_eigen(i, c)) << i << ", " << c;
+    }
+  EXPECT_GT(eigen.iterations(), 2) << "the columns needed iterations";
+}
+
+TEST(ScreenedSolver, ColumnsIteratedTogetherGiveEigensConjugateGradientsExactly)
+{
+  // The screened system of a flipped cap: its three columns converge after
+  // different numbers of iterations; a zero column needs none.
+  const Capped_sphere s = capped_sphere(4000, 13);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  internal::Sparse_matrix matrix = laplacian.transpose() * laplacian;
+  Eigen::MatrixX3d b = internal::to_rows(s.normals);
+  for (Eigen::Index i = 0; i < b.rows(); ++i)
+  {
+    const double d = s.sphere.points[std::size_t(i)].z() > 0.6 ? 0.01 : 1.;
+    matrix.coeffRef(i, i) += d;
+    b.row(i) *= d;
+  }
+  matrix.makeCompressed();
+  expect_columns_together_as_eigen<internal::Zero_fill_incomplete_cholesky>(matrix, b);
+  expect_columns_together_as_eigen<Eigen::DiagonalPreconditioner<double> >(matrix, b);
+  b.col(1).setZero();
+  expect_columns_together_as_eigen<internal::Zero_fill_incomplete_cholesky>(matrix, b);
+}
+
 TEST(ScreenedSolver, ConjugateGradientsContractLikeTheFactorisation)
 {
   const Capped_sphere s = capped_sphere(4000, 9);

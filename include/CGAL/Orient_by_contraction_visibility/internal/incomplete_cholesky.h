@@ -15,6 +15,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -71,10 +72,75 @@ public:
   template <typename Rhs>
   Eigen::VectorXd solve(const Rhs& b) const
   {
-    Eigen::VectorXd x = m_scale.cwiseProduct(b);
-    m_factor.triangularView<Eigen::Lower>().solveInPlace(x);
-    m_factor.transpose().triangularView<Eigen::Upper>().solveInPlace(x);
-    return m_scale.cwiseProduct(x);
+    const Eigen::VectorXd rhs = b;
+    Eigen::VectorXd x(rhs.size());
+    solve_columns<1>({rhs.data()}, {x.data()});
+    return x;
+  }
+
+  /// x_c = S (L L^T)^-1 S b_c for `Columns` vectors of size rows() at once:
+  /// one pass over the factor for all of them, each computed with the
+  /// operations of Eigen's sparse triangular solves, in their order. (The
+  /// loops over the columns are unrolled: left as loops, their sums stay in
+  /// memory.)
+  template <std::size_t Columns>
+  void solve_columns(const std::array<const double*, Columns>& b, const std::array<double*, Columns>& x) const
+  {
+    const Eigen::Index n = m_factor.cols();
+    const double* value = m_factor.valuePtr();
+    const int* row = m_factor.innerIndexPtr();
+    const int* start = m_factor.outerIndexPtr();
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+#pragma GCC unroll 3
+      for (std::size_t c = 0; c < Columns; ++c)
+        x[c][i] = m_scale(i) * b[c][i];
+    }
+    // L y = S b by columns of L, each column's first entry its diagonal; a
+    // zero entry of y updates nothing, as Eigen skips it.
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      std::array<double, Columns> y;
+      std::array<bool, Columns> nonzero;
+#pragma GCC unroll 3
+      for (std::size_t c = 0; c < Columns; ++c)
+      {
+        nonzero[c] = x[c][i] != 0.;
+        if (nonzero[c])
+          x[c][i] /= value[start[i]];
+        y[c] = x[c][i];
+      }
+      for (int a = start[i] + 1; a < start[i + 1]; ++a)
+      {
+#pragma GCC unroll 3
+        for (std::size_t c = 0; c < Columns; ++c)
+          if (nonzero[c])
+            x[c][row[a]] -= y[c] * value[a];
+      }
+    }
+    // L^T z = y by rows of L^T (the columns of L), from the last.
+    for (Eigen::Index i = n; i-- > 0;)
+    {
+      std::array<double, Columns> z;
+#pragma GCC unroll 3
+      for (std::size_t c = 0; c < Columns; ++c)
+        z[c] = x[c][i];
+      for (int a = start[i] + 1; a < start[i + 1]; ++a)
+      {
+#pragma GCC unroll 3
+        for (std::size_t c = 0; c < Columns; ++c)
+          z[c] -= value[a] * x[c][row[a]];
+      }
+#pragma GCC unroll 3
+      for (std::size_t c = 0; c < Columns; ++c)
+        x[c][i] = z[c] / value[start[i]];
+    }
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+#pragma GCC unroll 3
+      for (std::size_t c = 0; c < Columns; ++c)
+        x[c][i] *= m_scale(i);
+    }
   }
 
   Eigen::ComputationInfo info() const { return m_info; }

@@ -18,6 +18,7 @@
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
 
+#include <CGAL/Orient_by_contraction_visibility/internal/conjugate_gradient_columns.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/incomplete_cholesky.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
 
@@ -99,8 +100,8 @@ class Screened_laplacian_solver
   typedef typename Eigen_solver::MatrixType Matrix;
 
 public:
-  /// With `columns_in_parallel`, Eigen's ConjugateGradient solves the first
-  /// column of X on this thread and the other two on another.
+  /// With `columns_in_parallel`, Eigen's ConjugateGradient solves the second
+  /// column of X on another thread than the other two.
   Screened_laplacian_solver(const Sparse_matrix& laplacian, SolverTraits solver_traits,
                             bool columns_in_parallel = false)
     : m_traits(solver_traits), m_columns_in_parallel(columns_in_parallel)
@@ -224,36 +225,32 @@ private:
   // the scale of D (the majority step's weights are up to 14^4). A result
   // stopped by the iteration limit is kept as it stands: only signs are read.
   // The columns are three independent systems. Eigen's conjugate gradients
-  // only read the preconditioner, so with a ConjugateGradient solver on the full
-  // matrix the columns are solved at once, as its solve() does column by column.
+  // only read the preconditioner, so with a ConjugateGradient solver on the
+  // full matrix they are iterated together (conjugate_gradient_columns.h), with
+  // the iterates of its solve(), which goes column by column; in parallel, the
+  // first and last together on this thread and the second on another.
   static bool solve_factorized(Eigen_solver& solver, const Matrix& matrix, const Eigen::MatrixX3d& rhs,
                                const Eigen::MatrixX3d& start, Eigen::MatrixX3d& x, bool columns_in_parallel,
                                std::true_type)
   {
     const Eigen::MatrixX3d residual = rhs - matrix * start;
-    Eigen::MatrixX3d correction = Eigen::MatrixX3d::Zero(residual.rows(), 3);
-    bool parallel = false;
+    Eigen::MatrixX3d correction(residual.rows(), 3);
     if constexpr (Is_full_conjugate_gradient<Eigen_solver>::value)
+    {
+      const auto solve_columns = [&](const Column_list& columns) {
+        conjugate_gradient_columns(matrix, residual, solver.preconditioner(), solver.maxIterations(),
+                                   solver.tolerance(), columns, correction);
+      };
       if (columns_in_parallel)
       {
-        // Column c as Eigen's ConjugateGradient::solve() computes it: from 0, on the transposed matrix.
-        const auto solve_column = [&](Eigen::Index c) {
-          Eigen::Index iterations = solver.maxIterations();
-          double error = solver.tolerance();
-          Eigen::VectorXd column = Eigen::VectorXd::Zero(residual.rows());
-          Eigen::internal::conjugate_gradient(Eigen::Transpose<const Matrix>(matrix), residual.col(c), column,
-                                              solver.preconditioner(), iterations, error);
-          correction.col(c) = column;
-        };
-        std::future<void> others = std::async(std::launch::async, [&] {
-          solve_column(1);
-          solve_column(2);
-        });
-        solve_column(0);
-        others.get();
-        parallel = true;
+        std::future<void> second = std::async(std::launch::async, [&] { solve_columns({1}); });
+        solve_columns({0, 2});
+        second.get();
       }
-    if (!parallel)
+      else
+        solve_columns({0, 1, 2});
+    }
+    else
     {
       correction = solver.solve(residual);
       if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)

@@ -55,19 +55,30 @@ void multiply_columns(const Matrix& a, const std::array<const double*, Columns>&
   }
 }
 
+/// kernel(from, to) on the vectors of the running columns, `from` and `to`
+/// arrays of as many pointers as there are running columns (1 to 3).
+template <typename Kernel>
+void on_running_columns(const Column_list& running, const std::array<Eigen::VectorXd, 3>& in,
+                        std::array<Eigen::VectorXd, 3>& out, const Kernel& kernel)
+{
+  const auto from = [&](std::size_t k) { return in[running[k]].data(); };
+  const auto to = [&](std::size_t k) { return out[running[k]].data(); };
+  typedef const double* From;
+  typedef double* To;
+  if (running.size() == 3)
+    kernel(std::array<From, 3>{from(0), from(1), from(2)}, std::array<To, 3>{to(0), to(1), to(2)});
+  else if (running.size() == 2)
+    kernel(std::array<From, 2>{from(0), from(1)}, std::array<To, 2>{to(0), to(1)});
+  else if (running.size() == 1)
+    kernel(std::array<From, 1>{from(0)}, std::array<To, 1>{to(0)});
+}
+
 /// out_c = A in_c for the running columns c.
 template <typename Matrix>
 void multiply_columns(const Matrix& a, const Column_list& running, const std::array<Eigen::VectorXd, 3>& in,
                       std::array<Eigen::VectorXd, 3>& out)
 {
-  const auto from = [&](std::size_t k) { return in[running[k]].data(); };
-  const auto to = [&](std::size_t k) { return out[running[k]].data(); };
-  if (running.size() == 3)
-    multiply_columns<3>(a, {from(0), from(1), from(2)}, {to(0), to(1), to(2)});
-  else if (running.size() == 2)
-    multiply_columns<2>(a, {from(0), from(1)}, {to(0), to(1)});
-  else if (running.size() == 1)
-    multiply_columns<1>(a, {from(0)}, {to(0)});
+  on_running_columns(running, in, out, [&](const auto& from, const auto& to) { multiply_columns(a, from, to); });
 }
 
 /// out_c = P^-1 in_c for the running columns: any preconditioner column by
@@ -85,14 +96,8 @@ inline void precondition_columns(const Zero_fill_incomplete_cholesky& preconditi
 {
   for (std::size_t c : running)
     out[c].resize(in[c].size());
-  const auto from = [&](std::size_t k) { return in[running[k]].data(); };
-  const auto to = [&](std::size_t k) { return out[running[k]].data(); };
-  if (running.size() == 3)
-    preconditioner.solve_columns<3>({from(0), from(1), from(2)}, {to(0), to(1), to(2)});
-  else if (running.size() == 2)
-    preconditioner.solve_columns<2>({from(0), from(1)}, {to(0), to(1)});
-  else if (running.size() == 1)
-    preconditioner.solve_columns<1>({from(0)}, {to(0)});
+  on_running_columns(running, in, out,
+                     [&](const auto& from, const auto& to) { preconditioner.solve_columns(from, to); });
 }
 
 /// The `columns` of X solving A X = B from X = 0, each as Eigen's

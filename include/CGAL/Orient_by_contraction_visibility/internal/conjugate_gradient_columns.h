@@ -102,14 +102,15 @@ inline void precondition_columns(const Zero_fill_incomplete_cholesky& preconditi
 
 /// The `columns` of X solving A X = B from X = 0, each as Eigen's
 /// conjugate_gradient() with `maximum_iterations` and `tolerance` computes
-/// it, A symmetric, column-major and stored whole. X has B's size on entry.
+/// it, A symmetric, column-major and stored whole. X has B's size on entry;
+/// its columns receive the iterates, as Eigen's solve() writes them.
 template <typename Matrix, typename Preconditioner>
 void conjugate_gradient_columns(const Matrix& a, const Eigen::MatrixX3d& b, const Preconditioner& preconditioner,
                                 Eigen::Index maximum_iterations, double tolerance, const Column_list& columns,
                                 Eigen::MatrixX3d& x)
 {
   const Eigen::Index n = a.cols();
-  std::array<Eigen::VectorXd, 3> solution, residual, direction, product, preconditioned;
+  std::array<Eigen::VectorXd, 3> residual, direction, product, preconditioned;
   std::array<double, 3> threshold{}, residual_dot{};
   Column_list running;
   for (std::size_t c : columns)
@@ -125,7 +126,6 @@ void conjugate_gradient_columns(const Matrix& a, const Eigen::MatrixX3d& b, cons
   for (std::size_t c : running)
   {
     residual_dot[c] = residual[c].dot(direction[c]);
-    solution[c] = Eigen::VectorXd::Zero(n);
     product[c].resize(n);
   }
   for (Eigen::Index iteration = 0; iteration < maximum_iterations && !running.empty(); ++iteration)
@@ -135,7 +135,7 @@ void conjugate_gradient_columns(const Matrix& a, const Eigen::MatrixX3d& b, cons
     for (std::size_t c : running)
     {
       const double step = residual_dot[c] / direction[c].dot(product[c]);
-      solution[c] += step * direction[c];
+      x.col(Eigen::Index(c)) += step * direction[c];
       residual[c] -= step * product[c];
       if (!(residual[c].squaredNorm() < threshold[c]))
         still_running.push_back(c);
@@ -149,9 +149,6 @@ void conjugate_gradient_columns(const Matrix& a, const Eigen::MatrixX3d& b, cons
       direction[c] = preconditioned[c] + (residual_dot[c] / previous_dot) * direction[c];
     }
   }
-  for (std::size_t c : columns)
-    if (solution[c].size() == n)
-      x.col(Eigen::Index(c)) = solution[c];
 }
 
 } // namespace internal

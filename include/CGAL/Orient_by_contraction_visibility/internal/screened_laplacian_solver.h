@@ -112,16 +112,15 @@ public:
     m_normal_matrix = Matrix(laplacian.transpose() * laplacian + identity);
     m_normal_matrix.makeCompressed();
     // L^T L alone, on the pattern of L^T L + I, and where each diagonal entry is stored.
-    m_gram_values.resize(m_normal_matrix.nonZeros());
+    m_gram_diagonal.resize(std::size_t(n));
     m_diagonal_position.resize(std::size_t(n));
     for (Eigen::Index column = 0; column < n; ++column)
       for (typename Matrix::InnerIterator it(m_normal_matrix, column); it; ++it)
-      {
-        const Eigen::Index position = &it.valueRef() - m_normal_matrix.valuePtr();
-        m_gram_values[std::size_t(position)] = it.value() - (it.row() == column ? 1. : 0.);
         if (it.row() == column)
-          m_diagonal_position[std::size_t(column)] = std::size_t(position);
-      }
+        {
+          m_diagonal_position[std::size_t(column)] = std::size_t(&it.valueRef() - m_normal_matrix.valuePtr());
+          m_gram_diagonal[std::size_t(column)] = it.value() - 1.;
+        }
     m_traits.solver().analyzePattern(m_normal_matrix);
   }
 
@@ -132,11 +131,10 @@ public:
   bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
              const Eigen::MatrixX3d* start = nullptr)
   {
-    std::copy(m_gram_values.begin(), m_gram_values.end(), m_normal_matrix.valuePtr());
     Eigen::MatrixX3d rhs(b.rows(), 3);
     for (std::size_t i = 0; i < d.size(); ++i)
     {
-      m_normal_matrix.valuePtr()[m_diagonal_position[i]] += d[i];
+      m_normal_matrix.valuePtr()[m_diagonal_position[i]] = m_gram_diagonal[i] + d[i];
       rhs.row(Eigen::Index(i)) = d[i] * b.row(Eigen::Index(i));
     }
     Eigen_solver& solver = m_traits.solver();
@@ -177,7 +175,7 @@ public:
         const std::size_t row = free_index[std::size_t(it.row())];
         if (row == none)
           continue;
-        const double gram = m_gram_values[std::size_t(&it.valueRef() - m_normal_matrix.valuePtr())];
+        const double gram = it.row() == column ? m_gram_diagonal[std::size_t(column)] : it.value();
         const std::size_t free_column = free_index[std::size_t(column)];
         if (free_column == none)
           rhs.row(Eigen::Index(row)) -= gram * b.row(column);
@@ -263,7 +261,7 @@ private:
   SolverTraits m_traits;
   bool m_columns_in_parallel;
   Matrix m_normal_matrix;
-  std::vector<double> m_gram_values;
+  std::vector<double> m_gram_diagonal; // of L^T L: only the diagonal differs between the systems
   std::vector<std::size_t> m_diagonal_position;
 };
 

@@ -405,6 +405,38 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
   EXPECT_LT(double(differ), 0.001 * double(half.target.size()));
 }
 
+TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
+{
+  const Capped_sphere s = capped_sphere(20000, 14);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  const double w_l = 1. / (5. * s.neighborhoods.mean_extent);
+  internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
+  std::vector<Point> exact;
+  ASSERT_TRUE(internal::contract_points(direct, s.sphere.points, w_l, 2., exact));
+  const shapes::Half_confident half = shapes::half_confident(s.sphere);
+  std::vector<Vector> smoothed_exactly;
+  ASSERT_TRUE(internal::smooth_normals(direct, half.target, half.weights, smoothed_exactly));
+  std::vector<std::vector<Point> > contracted;
+  for (bool in_parallel : {false, true})
+  {
+    internal::Default_screened_laplacian_solver solver(laplacian, 0., in_parallel);
+    contracted.emplace_back();
+    ASSERT_TRUE(internal::contract_points(solver, s.sphere.points, w_l, 2., contracted.back()));
+    double largest_difference = 0.;
+    for (std::size_t i = 0; i < exact.size(); ++i)
+      largest_difference =
+        (std::max)(largest_difference, std::sqrt(CGAL::squared_distance(exact[i], contracted.back()[i])));
+    EXPECT_GT(largest_difference, 0.) << "the first system is solved by conjugate gradients";
+    EXPECT_LT(largest_difference, 1e-6);
+    // The systems after it are factorised, as the direct solver does.
+    EXPECT_FALSE(solver.is_iterative());
+    std::vector<Vector> smoothed;
+    ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
+    EXPECT_EQ(smoothed, smoothed_exactly);
+  }
+  EXPECT_EQ(contracted[0], contracted[1]) << "the analysis on a second thread changes nothing";
+}
+
 TEST(ViewSamples, AtLeastTenThousandPointsOrAll)
 {
   EXPECT_EQ(internal::view_share(5000, 0.25), 1.);

@@ -212,7 +212,10 @@ namespace CGAL {
                          preconditioner on the points' Hilbert order, tolerance
                          10^-4: with noise the factor fills in; a neighbourhood graph whose
                          edges leave the tangent planes by a mean slope above 0.2 goes to
-                         conjugate gradients at once (doc/tuning.md, "Sparse solver")}
+                         conjugate gradients at once (doc/tuning.md, "Sparse solver"); where the
+                         factor is analysed, the contraction is solved by conjugate gradients to
+                         10^-8 meanwhile (doc/tuning.md, "The contraction while the factor is
+                         analysed")}
      \cgalParamNEnd
      \cgalParamNBegin{callback}
        \cgalParamDescription{called with the progress in [0,1] on the calling thread; when it

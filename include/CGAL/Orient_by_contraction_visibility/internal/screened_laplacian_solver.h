@@ -280,6 +280,13 @@ struct Default_sparse_linear_solver
 /// leave the tangent planes by a mean slope above `thick_edge_slope` (see
 /// mean_edge_slope()) gets conjugate gradients without the factor's analysis:
 /// on the samples measured its factor had over 110 non-zeros per row.
+///
+/// Where the factor is analysed, the first system (the contraction) does not
+/// wait for it: conjugate gradients solve it to `first_system_tolerance`, the
+/// factorisation's answer to within a few 1e-8 of the normalized frame, while
+/// the analysis runs on a second thread if `in_parallel`, or after it
+/// otherwise, so both give the same result (doc/tuning.md, "The contraction
+/// while the factor is analysed").
 class Default_screened_laplacian_solver
 {
   typedef CGAL::Eigen_solver_traits<Sized_simplicial_ldlt> Direct;
@@ -291,47 +298,85 @@ public:
   static constexpr double maximum_factor_fill = 80.;
   static constexpr double thick_edge_slope = 0.2;
   static constexpr double tolerance = 1e-4;
+  static constexpr double first_system_tolerance = 1e-8;
 
   explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.,
-                                             bool columns_in_parallel = false)
+                                             bool in_parallel = false)
+    : m_in_parallel(in_parallel)
   {
-    if (edge_slope <= thick_edge_slope)
+    if (edge_slope > thick_edge_slope)
     {
-      m_direct.reset(new Screened_laplacian_solver<Direct>(laplacian, Direct()));
-      const double fill = double(m_direct->analysed_solver().factor_nonzeros()) /
-                          double((std::max)(Eigen::Index(1), laplacian.rows()));
-      if (fill > maximum_factor_fill)
-        m_direct.reset();
+      m_iterative = iterative_solver(laplacian, tolerance, in_parallel);
+      return;
     }
-    if (!m_direct)
-    {
-      Iterative traits;
-      traits.solver().setTolerance(tolerance);
-      m_iterative.reset(new Screened_laplacian_solver<Iterative>(laplacian, traits, columns_in_parallel));
-    }
+    m_analysis = std::async(in_parallel ? std::launch::async : std::launch::deferred,
+                            [this, laplacian] { analyse(laplacian); });
+    m_first_system = iterative_solver(laplacian, first_system_tolerance, false);
   }
+  // The analysis holds `this`.
+  Default_screened_laplacian_solver(const Default_screened_laplacian_solver&) = delete;
+  Default_screened_laplacian_solver& operator=(const Default_screened_laplacian_solver&) = delete;
 
-  /// Whether the systems are solved by conjugate gradients.
-  bool is_iterative() const { return m_iterative != nullptr; }
+  /// Whether the systems after the first are solved by conjugate gradients.
+  bool is_iterative()
+  {
+    wait_for_analysis();
+    return m_iterative != nullptr;
+  }
 
   bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
              const Eigen::MatrixX3d* start = nullptr)
   {
+    if (m_first_system)
+    {
+      const bool solved = m_first_system->solve(d, b, x, start);
+      m_first_system.reset();
+      return solved;
+    }
+    wait_for_analysis();
     return m_direct ? m_direct->solve(d, b, x, start) : m_iterative->solve(d, b, x, start);
   }
 
   bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
   {
+    wait_for_analysis();
     return m_direct ? m_direct->solve_with_fixed(fixed, b, x) : m_iterative->solve_with_fixed(fixed, b, x);
   }
 
 private:
+  static std::unique_ptr<Screened_laplacian_solver<Iterative> > iterative_solver(const Sparse_matrix& laplacian,
+                                                                                 double stop_at, bool in_parallel)
+  {
+    Iterative traits;
+    traits.solver().setTolerance(stop_at);
+    return std::make_unique<Screened_laplacian_solver<Iterative> >(laplacian, traits, in_parallel);
+  }
+
+  void analyse(const Sparse_matrix& laplacian)
+  {
+    m_direct.reset(new Screened_laplacian_solver<Direct>(laplacian, Direct()));
+    const double fill =
+      double(m_direct->analysed_solver().factor_nonzeros()) / double((std::max)(Eigen::Index(1), laplacian.rows()));
+    if (fill > maximum_factor_fill)
+    {
+      m_direct.reset();
+      m_iterative = iterative_solver(laplacian, tolerance, m_in_parallel);
+    }
+  }
+
+  void wait_for_analysis()
+  {
+    if (m_analysis.valid())
+      m_analysis.get();
+  }
+
+  bool m_in_parallel;
   std::unique_ptr<Screened_laplacian_solver<Direct> > m_direct;
   std::unique_ptr<Screened_laplacian_solver<Iterative> > m_iterative;
+  std::unique_ptr<Screened_laplacian_solver<Iterative> > m_first_system;
+  std::future<void> m_analysis; // last: destroyed first, it waits for the analysis
 };
 
-/// The solver of the screened systems for a `sparse_linear_solver` value;
-/// the default one also reads the graph's mean edge slope.
 template <typename SolverTraits>
 Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_matrix& laplacian,
                                                                   const SolverTraits& traits, double,
@@ -341,9 +386,9 @@ Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_m
 }
 inline Default_screened_laplacian_solver screened_laplacian_solver(const Sparse_matrix& laplacian,
                                                                    Default_sparse_linear_solver, double edge_slope,
-                                                                   bool columns_in_parallel)
+                                                                   bool in_parallel)
 {
-  return Default_screened_laplacian_solver(laplacian, edge_slope, columns_in_parallel);
+  return Default_screened_laplacian_solver(laplacian, edge_slope, in_parallel);
 }
 
 } // namespace internal

@@ -52,8 +52,7 @@ public:
     m_info = Eigen::NumericalIssue;
     if (!scaled_lower_triangle(matrix))
       return *this;
-    const Sparse_matrix scaled = m_factor;
-    std::vector<int> position(std::size_t(scaled.cols()), -1);
+    std::vector<int> position(std::size_t(m_factor.cols()), -1);
     for (int attempt = 0; attempt < maximum_attempts; ++attempt)
     {
       if (factorize_with_shift(position))
@@ -61,7 +60,8 @@ public:
         m_info = Eigen::Success;
         return *this;
       }
-      m_factor = scaled;
+      // A breakdown is rare: the lower triangle is scaled again rather than kept in a copy.
+      scaled_lower_triangle(matrix);
       m_shift = (std::max)(first_shift, 2. * m_shift);
     }
     m_shift = 0.;

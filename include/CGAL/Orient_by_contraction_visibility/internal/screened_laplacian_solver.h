@@ -111,7 +111,7 @@ public:
     identity.setIdentity();
     m_normal_matrix = Matrix(laplacian.transpose() * laplacian + identity);
     m_normal_matrix.makeCompressed();
-    // L^T L alone, on the pattern of L^T L + I, and where each diagonal entry is stored.
+    // The diagonal of L^T L alone, and where each diagonal entry of L^T L + I is stored.
     m_gram_diagonal.resize(std::size_t(n));
     m_diagonal_position.resize(std::size_t(n));
     for (Eigen::Index column = 0; column < n; ++column)
@@ -377,6 +377,8 @@ private:
   std::future<void> m_analysis; // last: destroyed first, it waits for the analysis
 };
 
+/// The solver of the screened systems for a `sparse_linear_solver` value;
+/// the default one also reads the graph's mean edge slope.
 template <typename SolverTraits>
 Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_matrix& laplacian,
                                                                   const SolverTraits& traits, double,

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <type_traits>
+#include <vector>
 
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
 using internal::Point;
@@ -95,6 +97,32 @@ struct Counting_solver
 };
 
 } // namespace
+
+TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
+{
+  Capped_sphere s = capped_sphere(5000, 21);
+  internal::Neighbor_graph graph = s.neighborhoods.graph;
+  graph.row_begin.push_back(graph.row_begin.back()); // an isolated point: an empty column of L
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(graph);
+  internal::Sparse_matrix identity(laplacian.rows(), laplacian.cols());
+  identity.setIdentity();
+  internal::Sparse_matrix expected = laplacian.transpose() * laplacian + identity;
+  expected.makeCompressed();
+  const internal::Sparse_matrix assembled = internal::gram_plus_identity(laplacian);
+  ASSERT_TRUE(assembled.isCompressed());
+  ASSERT_EQ(assembled.nonZeros(), expected.nonZeros());
+  const auto as_vector = [](const auto* begin, Eigen::Index size) {
+    return std::vector<typename std::remove_const<typename std::remove_pointer<decltype(begin)>::type>::type>(
+      begin, begin + size);
+  };
+  EXPECT_EQ(as_vector(assembled.outerIndexPtr(), assembled.cols() + 1),
+            as_vector(expected.outerIndexPtr(), expected.cols() + 1));
+  EXPECT_EQ(as_vector(assembled.innerIndexPtr(), assembled.nonZeros()),
+            as_vector(expected.innerIndexPtr(), expected.nonZeros()));
+  EXPECT_EQ(as_vector(assembled.valuePtr(), assembled.nonZeros()),
+            as_vector(expected.valuePtr(), expected.nonZeros()));
+  EXPECT_EQ(assembled.coeff(laplacian.rows() - 1, laplacian.cols() - 1), 1.);
+}
 
 TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)
 {

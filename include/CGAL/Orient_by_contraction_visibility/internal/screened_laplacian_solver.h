@@ -5,8 +5,9 @@
 // (eq. 4 and 5). Each is a least-squares problem [a L; W] X = [0; W B] whose
 // normal equations are
 //     (L^T L + diag(d)) X = diag(d) B,   d = W^2 / a^2,
-// so the three matrices share the pattern of L^T L + I: it is analysed once
-// and only the numeric factorisation is redone per diagonal.
+// so the three matrices share the pattern of L^T L + I (screened_matrix.h):
+// it is analysed once and only the numeric factorisation is redone per
+// diagonal.
 //
 // Only the signs of the smoothed normals are read afterwards, and the
 // contracted points only feed the visibility test, so an iterative solver
@@ -21,6 +22,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/conjugate_gradient_columns.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/incomplete_cholesky.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/screened_matrix.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 
@@ -100,28 +102,22 @@ class Screened_laplacian_solver
   typedef typename Eigen_solver::MatrixType Matrix;
 
 public:
+  typedef Screened_matrix<Matrix> Shared_matrix;
+
   /// With `columns_in_parallel`, Eigen's ConjugateGradient solves the second
   /// column of X on another thread than the other two.
   Screened_laplacian_solver(const Sparse_matrix& laplacian, SolverTraits solver_traits,
                             bool columns_in_parallel = false)
-    : m_traits(solver_traits), m_columns_in_parallel(columns_in_parallel)
+    : Screened_laplacian_solver(std::make_shared<Shared_matrix>(laplacian), solver_traits, columns_in_parallel)
+  {}
+
+  /// On a matrix that other solvers may share; the analysis of its pattern
+  /// only reads it.
+  Screened_laplacian_solver(const std::shared_ptr<Shared_matrix>& matrix, SolverTraits solver_traits,
+                            bool columns_in_parallel = false)
+    : m_traits(solver_traits), m_columns_in_parallel(columns_in_parallel), m_matrix(matrix)
   {
-    const Eigen::Index n = laplacian.rows();
-    Sparse_matrix identity(n, n);
-    identity.setIdentity();
-    m_normal_matrix = Matrix(laplacian.transpose() * laplacian + identity);
-    m_normal_matrix.makeCompressed();
-    // The diagonal of L^T L alone, and where each diagonal entry of L^T L + I is stored.
-    m_gram_diagonal.resize(std::size_t(n));
-    m_diagonal_position.resize(std::size_t(n));
-    for (Eigen::Index column = 0; column < n; ++column)
-      for (typename Matrix::InnerIterator it(m_normal_matrix, column); it; ++it)
-        if (it.row() == column)
-        {
-          m_diagonal_position[std::size_t(column)] = std::size_t(&it.valueRef() - m_normal_matrix.valuePtr());
-          m_gram_diagonal[std::size_t(column)] = it.value() - 1.;
-        }
-    m_traits.solver().analyzePattern(m_normal_matrix);
+    m_traits.solver().analyzePattern(m_matrix->matrix());
   }
 
   /// X = (L^T L + diag(d))^-1 diag(d) B; an iterative solver starts from
@@ -131,17 +127,23 @@ public:
   bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
              const Eigen::MatrixX3d* start = nullptr)
   {
+    m_matrix->set_screening(d);
+    return solve_screened(d, b, x, start);
+  }
+
+  /// solve() on the matrix as it stands, already screened by d
+  /// (Screened_matrix::set_screening()): it only reads it.
+  bool solve_screened(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
+                      const Eigen::MatrixX3d* start = nullptr)
+  {
     Eigen::MatrixX3d rhs(b.rows(), 3);
     for (std::size_t i = 0; i < d.size(); ++i)
-    {
-      m_normal_matrix.valuePtr()[m_diagonal_position[i]] = m_gram_diagonal[i] + d[i];
       rhs.row(Eigen::Index(i)) = d[i] * b.row(Eigen::Index(i));
-    }
     Eigen_solver& solver = m_traits.solver();
-    solver.factorize(m_normal_matrix);
+    solver.factorize(m_matrix->matrix());
     if (solver.info() != Eigen::Success)
       return false;
-    return solve_factorized(solver, m_normal_matrix, rhs, start ? *start : b, x, m_columns_in_parallel,
+    return solve_factorized(solver, m_matrix->matrix(), rhs, start ? *start : b, x, m_columns_in_parallel,
                             Is_iterative_solver<Eigen_solver>());
   }
 
@@ -169,13 +171,14 @@ public:
       return true;
     std::vector<Eigen::Triplet<double> > entries;
     Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(Eigen::Index(free_points.size()), 3);
-    for (Eigen::Index column = 0; column < m_normal_matrix.outerSize(); ++column)
-      for (typename Matrix::InnerIterator it(m_normal_matrix, column); it; ++it)
+    const Matrix& matrix = m_matrix->matrix();
+    for (Eigen::Index column = 0; column < matrix.outerSize(); ++column)
+      for (typename Matrix::InnerIterator it(matrix, column); it; ++it)
       {
         const std::size_t row = free_index[std::size_t(it.row())];
         if (row == none)
           continue;
-        const double gram = it.row() == column ? m_gram_diagonal[std::size_t(column)] : it.value();
+        const double gram = it.row() == column ? m_matrix->gram_diagonal(std::size_t(column)) : it.value();
         const std::size_t free_column = free_index[std::size_t(column)];
         if (free_column == none)
           rhs.row(Eigen::Index(row)) -= gram * b.row(column);
@@ -260,9 +263,7 @@ private:
 
   SolverTraits m_traits;
   bool m_columns_in_parallel;
-  Matrix m_normal_matrix;
-  std::vector<double> m_gram_diagonal; // of L^T L: only the diagonal differs between the systems
-  std::vector<std::size_t> m_diagonal_position;
+  std::shared_ptr<Shared_matrix> m_matrix;
 };
 
 /// The `sparse_linear_solver` named parameter left unset.
@@ -286,7 +287,8 @@ struct Default_sparse_linear_solver
 /// factorisation's answer to within a few 1e-8 of the normalized frame, while
 /// the analysis runs on a second thread if `in_parallel`, or after it
 /// otherwise, so both give the same result (doc/tuning.md, "The contraction
-/// while the factor is analysed").
+/// while the factor is analysed"). Every solver shares one matrix: the first
+/// system screens it before the analysis starts, then both only read it.
 class Default_screened_laplacian_solver
 {
   typedef CGAL::Eigen_solver_traits<Sized_simplicial_ldlt> Direct;
@@ -302,16 +304,15 @@ public:
 
   explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.,
                                              bool in_parallel = false)
-    : m_in_parallel(in_parallel)
+    : m_in_parallel(in_parallel), m_matrix(std::make_shared<Screened_matrix<Sparse_matrix> >(laplacian))
   {
     if (edge_slope > thick_edge_slope)
     {
-      m_iterative = iterative_solver(laplacian, tolerance, in_parallel);
-      return;
+      m_iterative = iterative_solver(tolerance, in_parallel);
+      m_analysis_started = true; // nothing to analyse
     }
-    m_analysis = std::async(in_parallel ? std::launch::async : std::launch::deferred,
-                            [this, laplacian] { analyse(laplacian); });
-    m_first_system = iterative_solver(laplacian, first_system_tolerance, false);
+    else
+      m_first_system = iterative_solver(first_system_tolerance, false);
   }
   // The analysis holds `this`.
   Default_screened_laplacian_solver(const Default_screened_laplacian_solver&) = delete;
@@ -329,7 +330,15 @@ public:
   {
     if (m_first_system)
     {
-      const bool solved = m_first_system->solve(d, b, x, start);
+      if (m_analysis_started)
+        wait_for_analysis(); // is_iterative() asked first
+      m_matrix->set_screening(d);
+      if (!m_analysis_started)
+      {
+        m_analysis_started = true;
+        m_analysis = std::async(m_in_parallel ? std::launch::async : std::launch::deferred, [this] { analyse(); });
+      }
+      const bool solved = m_first_system->solve_screened(d, b, x, start);
       m_first_system.reset();
       return solved;
     }
@@ -344,36 +353,43 @@ public:
   }
 
 private:
-  static std::unique_ptr<Screened_laplacian_solver<Iterative> > iterative_solver(const Sparse_matrix& laplacian,
-                                                                                 double stop_at, bool in_parallel)
+  std::unique_ptr<Screened_laplacian_solver<Iterative> > iterative_solver(double stop_at, bool in_parallel) const
   {
     Iterative traits;
     traits.solver().setTolerance(stop_at);
-    return std::make_unique<Screened_laplacian_solver<Iterative> >(laplacian, traits, in_parallel);
+    return std::make_unique<Screened_laplacian_solver<Iterative> >(m_matrix, traits, in_parallel);
   }
 
-  void analyse(const Sparse_matrix& laplacian)
+  void analyse()
   {
-    m_direct.reset(new Screened_laplacian_solver<Direct>(laplacian, Direct()));
-    const double fill =
-      double(m_direct->analysed_solver().factor_nonzeros()) / double((std::max)(Eigen::Index(1), laplacian.rows()));
+    m_direct.reset(new Screened_laplacian_solver<Direct>(m_matrix, Direct()));
+    const double fill = double(m_direct->analysed_solver().factor_nonzeros()) /
+                        double((std::max)(Eigen::Index(1), m_matrix->matrix().rows()));
     if (fill > maximum_factor_fill)
     {
       m_direct.reset();
-      m_iterative = iterative_solver(laplacian, tolerance, m_in_parallel);
+      m_iterative = iterative_solver(tolerance, m_in_parallel);
     }
   }
 
+  /// Runs the analysis here if the first system has not started it.
   void wait_for_analysis()
   {
-    if (m_analysis.valid())
+    if (!m_analysis_started)
+    {
+      m_analysis_started = true;
+      analyse();
+    }
+    else if (m_analysis.valid())
       m_analysis.get();
   }
 
   bool m_in_parallel;
+  std::shared_ptr<Screened_matrix<Sparse_matrix> > m_matrix;
   std::unique_ptr<Screened_laplacian_solver<Direct> > m_direct;
   std::unique_ptr<Screened_laplacian_solver<Iterative> > m_iterative;
   std::unique_ptr<Screened_laplacian_solver<Iterative> > m_first_system;
+  bool m_analysis_started = false;
   std::future<void> m_analysis; // last: destroyed first, it waits for the analysis
 };
 

@@ -87,6 +87,15 @@ class Sized_simplicial_ldlt : public Eigen::SimplicialLDLT<Sparse_matrix>
 {
 public:
   Eigen::Index factor_nonzeros() const { return m_matrix.nonZeros(); }
+
+  /// Writes the factor's arrays, which the analysis allocates and the first
+  /// factorisation would touch first: a page of fresh memory costs a fault
+  /// (doc/tuning.md, "The factor's memory touched by the analysis").
+  void touch_factor()
+  {
+    std::fill_n(m_matrix.valuePtr(), m_matrix.nonZeros(), 0.);
+    std::fill_n(m_matrix.innerIndexPtr(), m_matrix.nonZeros(), 0);
+  }
 };
 
 /// Solves (L^T L + diag(d)) X = diag(d) B for several d and B with the Eigen
@@ -370,6 +379,8 @@ private:
       m_direct.reset();
       m_iterative = iterative_solver(tolerance, m_in_parallel);
     }
+    else
+      m_direct->analysed_solver().touch_factor(); // here, beside the contraction, not in the first smoothing
   }
 
   /// Runs the analysis here if the first system has not started it.

@@ -4,7 +4,7 @@
 // Step 2 (end): the combinatorial Laplacian on the neighbour graph (paper,
 // Section 3.1: "combinational weights", no local Delaunay triangulation).
 // Row i is x_i minus the mean of its neighbours: L = I - D^-1 A. A point
-// without neighbours gets an empty row (it is its own component).
+// without neighbours gets an empty row and column (it is its own component).
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_LAPLACIAN_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_LAPLACIAN_H
@@ -13,7 +13,6 @@
 
 #include <Eigen/Sparse>
 
-#include <vector>
 
 namespace CGAL {
 namespace Orient_by_contraction_visibility {
@@ -23,20 +22,31 @@ typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
 inline Sparse_matrix combinatorial_laplacian(const Neighbor_graph& graph)
 {
+  // The graph is symmetric with sorted rows (tangential_neighborhoods()), so
+  // column j holds row j's neighbours and j itself: the matrix is written in
+  // place, in its own storage order, without triplets to sort.
   const std::size_t n = graph.number_of_points();
-  std::vector<Eigen::Triplet<double> > entries;
-  entries.reserve(n + graph.neighbors.size());
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (graph.degree(i) == 0)
-      continue;
-    const double weight = 1. / double(graph.degree(i));
-    entries.emplace_back(int(i), int(i), 1.);
-    for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
-      entries.emplace_back(int(i), int(*j), -weight);
-  }
   Sparse_matrix laplacian{Eigen::Index(n), Eigen::Index(n)};
-  laplacian.setFromTriplets(entries.begin(), entries.end());
+  laplacian.reserve(Eigen::Index(graph.neighbors.size() + n));
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    laplacian.startVec(Eigen::Index(j));
+    if (graph.degree(j) == 0)
+      continue;
+    bool diagonal_written = false;
+    for (const std::size_t* i = graph.begin(j); i != graph.end(j); ++i)
+    {
+      if (!diagonal_written && *i > j)
+      {
+        laplacian.insertBack(Eigen::Index(j), Eigen::Index(j)) = 1.;
+        diagonal_written = true;
+      }
+      laplacian.insertBack(Eigen::Index(*i), Eigen::Index(j)) = -(1. / double(graph.degree(*i)));
+    }
+    if (!diagonal_written)
+      laplacian.insertBack(Eigen::Index(j), Eigen::Index(j)) = 1.;
+  }
+  laplacian.finalize();
   return laplacian;
 }
 

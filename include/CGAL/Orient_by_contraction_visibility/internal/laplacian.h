@@ -13,7 +13,6 @@
 
 #include <Eigen/Sparse>
 
-
 namespace CGAL {
 namespace Orient_by_contraction_visibility {
 namespace internal {

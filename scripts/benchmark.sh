@@ -3,7 +3,7 @@
 # missing (Debian's python3-open3d included), builds it in Release, runs it.
 # Usage: scripts/benchmark.sh [--quick] [--large]
 #   --quick  a few minutes, Markdown tables on stdout, no file written
-#   (none)   about 35 min; writes doc/benchmark_results.md, its plots and pictures
+#   (none)   about 35-45 min; writes doc/benchmark_results.md, its plots and pictures
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_dependencies.sh python3-open3d

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The sparse solvers of the screened systems (screened_laplacian_solver.h)
-// and their preconditioner (incomplete_cholesky.h), the views' samples of
+// The sparse solvers of the screened systems (screened_laplacian_solver.h),
+// the matrices they are assembled from (laplacian.h, screened_matrix.h) and
+// their preconditioner (incomplete_cholesky.h), the views' samples of
 // the hidden point removal (visibility_voting.h), and the smoothing's skipped
 // scales, each on its own on analytic shapes.
 
@@ -122,6 +123,31 @@ TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
   EXPECT_EQ(as_vector(assembled.valuePtr(), assembled.nonZeros()),
             as_vector(expected.valuePtr(), expected.nonZeros()));
   EXPECT_EQ(assembled.coeff(laplacian.rows() - 1, laplacian.cols() - 1), 1.);
+}
+
+TEST(Laplacian, IsIMinusTheMeanOfTheNeighboursEntryForEntry)
+{
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
+  internal::Neighbor_graph graph =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10).graph;
+  graph.row_begin.push_back(graph.row_begin.back()); // an isolated point
+  const internal::Sparse_matrix L = internal::combinatorial_laplacian(graph);
+  std::vector<Eigen::Triplet<double> > entries;
+  for (std::size_t i = 0; i < graph.number_of_points(); ++i)
+  {
+    if (graph.degree(i) == 0)
+      continue;
+    entries.emplace_back(int(i), int(i), 1.);
+    for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
+      entries.emplace_back(int(i), int(*j), -(1. / double(graph.degree(i))));
+  }
+  internal::Sparse_matrix expected(L.rows(), L.cols());
+  expected.setFromTriplets(entries.begin(), entries.end());
+  ASSERT_TRUE(L.isCompressed());
+  ASSERT_EQ(L.nonZeros(), expected.nonZeros());
+  EXPECT_TRUE(std::equal(L.outerIndexPtr(), L.outerIndexPtr() + L.cols() + 1, expected.outerIndexPtr()));
+  EXPECT_TRUE(std::equal(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros(), expected.innerIndexPtr()));
+  EXPECT_TRUE(std::equal(L.valuePtr(), L.valuePtr() + L.nonZeros(), expected.valuePtr()));
 }
 
 TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)

@@ -19,11 +19,13 @@ namespace internal {
 
 typedef Eigen::SparseMatrix<double> Sparse_matrix;
 
+/// L = I - D^-1 A of `graph`, which must be symmetric (j a neighbour of i
+/// whenever i is one of j) with each row sorted and without i itself, as
+/// tangential_neighborhoods() builds it: column j of L then holds row j's
+/// neighbours and j, and is written in place, in the matrix's own storage
+/// order, without triplets to sort. Another graph gives a wrong matrix.
 inline Sparse_matrix combinatorial_laplacian(const Neighbor_graph& graph)
 {
-  // The graph is symmetric with sorted rows (tangential_neighborhoods()), so
-  // column j holds row j's neighbours and j itself: the matrix is written in
-  // place, in its own storage order, without triplets to sort.
   const std::size_t n = graph.number_of_points();
   Sparse_matrix laplacian{Eigen::Index(n), Eigen::Index(n)};
   laplacian.reserve(Eigen::Index(graph.neighbors.size() + n));

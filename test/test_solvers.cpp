@@ -476,12 +476,15 @@ TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
     internal::Default_screened_laplacian_solver solver(laplacian, 0., in_parallel);
     contracted.emplace_back();
     ASSERT_TRUE(internal::contract_points(solver, s.sphere.points, w_l, 2., contracted.back()));
-    double largest_difference = 0.;
+    double largest_difference = 0., largest_move = 0.;
     for (std::size_t i = 0; i < exact.size(); ++i)
+    {
       largest_difference =
         (std::max)(largest_difference, std::sqrt(CGAL::squared_distance(exact[i], contracted.back()[i])));
+      largest_move = (std::max)(largest_move, std::sqrt(CGAL::squared_distance(exact[i], s.sphere.points[i])));
+    }
     EXPECT_GT(largest_difference, 0.) << "the first system is solved by conjugate gradients";
-    EXPECT_LT(largest_difference, 1e-6);
+    EXPECT_LT(largest_difference, 1e-4 * largest_move) << largest_move;
     // The systems after it are factorised, as the direct solver does.
     EXPECT_FALSE(solver.is_iterative());
     std::vector<Vector> smoothed;

@@ -293,7 +293,7 @@ struct Default_sparse_linear_solver
 ///
 /// Where the factor is analysed, the first system (the contraction) does not
 /// wait for it: conjugate gradients solve it to `first_system_tolerance`, the
-/// factorisation's answer to within a few 1e-8 of the normalized frame, while
+/// factorisation's answer to within a few 1e-6 of the normalized frame, while
 /// the analysis runs on a second thread if `in_parallel`, or after it
 /// otherwise, so both give the same result (doc/tuning.md, "The contraction
 /// while the factor is analysed"). Every solver shares one matrix: the first
@@ -309,7 +309,7 @@ public:
   static constexpr double maximum_factor_fill = 80.;
   static constexpr double thick_edge_slope = 0.2;
   static constexpr double tolerance = 1e-4;
-  static constexpr double first_system_tolerance = 1e-8;
+  static constexpr double first_system_tolerance = 1e-6;
 
   explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.,
                                              bool in_parallel = false)

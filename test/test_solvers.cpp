@@ -340,16 +340,18 @@ Eigen::Index iterations_to(const Sparse& matrix, const Eigen::VectorXd& b, doubl
 
 TEST(IncompleteCholesky, IsTheCholeskyFactorWhereTheFactorHasNoFill)
 {
-  // A tridiagonal matrix: its Cholesky factor has the pattern of its lower triangle.
+  // A band matrix, three entries below the diagonal, diagonally dominant: its
+  // Cholesky factor has the pattern of its lower triangle, and each column
+  // updates three later ones.
   std::mt19937 random(21);
   std::uniform_real_distribution<double> off(-1., 1.);
   std::vector<Eigen::Triplet<double> > lower;
   const int n = 300;
   for (int i = 0; i < n; ++i)
   {
-    lower.emplace_back(i, i, 2.5 + off(random));
-    if (i + 1 < n)
-      lower.emplace_back(i + 1, i, off(random));
+    lower.emplace_back(i, i, 7. + off(random));
+    for (int below = 1; below <= 3 && i + below < n; ++below)
+      lower.emplace_back(i + below, i, off(random));
   }
   const Sparse matrix = symmetric_matrix(n, lower);
   internal::Zero_fill_incomplete_cholesky factor;

@@ -189,9 +189,12 @@ private:
     return true;
   }
 
-  /// Right-looking: column k, once scaled by its pivot, updates the later
-  /// columns of its pattern where their own pattern has the entry. `position`
-  /// is all -1 on entry and on return.
+  /// Right-looking: column k, once scaled by its pivot, updates each later
+  /// column j of its pattern where j's own pattern has the entry: entry (i, j)
+  /// loses L_ik L_jk. Column k's rows are looked up through `position`, set
+  /// once per column, while each column j is walked, so the updates and their
+  /// order are those of walking column k for each j. `position` is all -1 on
+  /// entry and on return.
   bool factorize_with_shift(std::vector<int>& position)
   {
     double* value = m_factor.valuePtr();
@@ -206,18 +209,23 @@ private:
       const double root = std::sqrt(pivot);
       value[start[k]] = root;
       for (int a = start[k] + 1; a < start[k + 1]; ++a)
+      {
         value[a] /= root;
+        position[std::size_t(row[a])] = a;
+      }
       for (int a = start[k] + 1; a < start[k + 1]; ++a)
       {
         const int j = row[a];
+        // Rows of column j at or below j, hence at or below a in column k.
         for (int b = start[j]; b < start[j + 1]; ++b)
-          position[std::size_t(row[b])] = b;
-        for (int c = a; c < start[k + 1]; ++c)
-          if (position[std::size_t(row[c])] >= 0)
-            value[position[std::size_t(row[c])]] -= value[c] * value[a];
-        for (int b = start[j]; b < start[j + 1]; ++b)
-          position[std::size_t(row[b])] = -1;
+        {
+          const int c = position[std::size_t(row[b])];
+          if (c >= 0)
+            value[b] -= value[c] * value[a];
+        }
       }
+      for (int a = start[k] + 1; a < start[k + 1]; ++a)
+        position[std::size_t(row[a])] = -1;
     }
     return true;
   }

@@ -97,19 +97,9 @@ struct Counting_solver
   }
 };
 
-} // namespace
-
-TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
+/// The same compressed arrays, entry for entry.
+void expect_bit_for_bit(const internal::Sparse_matrix& assembled, const internal::Sparse_matrix& expected)
 {
-  Capped_sphere s = capped_sphere(5000, 21);
-  internal::Neighbor_graph graph = s.neighborhoods.graph;
-  graph.row_begin.push_back(graph.row_begin.back()); // an isolated point: an empty column of L
-  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(graph);
-  internal::Sparse_matrix identity(laplacian.rows(), laplacian.cols());
-  identity.setIdentity();
-  internal::Sparse_matrix expected = laplacian.transpose() * laplacian + identity;
-  expected.makeCompressed();
-  const internal::Sparse_matrix assembled = internal::gram_plus_identity(laplacian);
   ASSERT_TRUE(assembled.isCompressed());
   ASSERT_EQ(assembled.nonZeros(), expected.nonZeros());
   const auto as_vector = [](const auto* begin, Eigen::Index size) {
@@ -122,7 +112,27 @@ TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
             as_vector(expected.innerIndexPtr(), expected.nonZeros()));
   EXPECT_EQ(as_vector(assembled.valuePtr(), assembled.nonZeros()),
             as_vector(expected.valuePtr(), expected.nonZeros()));
-  EXPECT_EQ(assembled.coeff(laplacian.rows() - 1, laplacian.cols() - 1), 1.);
+}
+
+} // namespace
+
+TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
+{
+  Capped_sphere s = capped_sphere(5000, 21);
+  internal::Neighbor_graph graph = s.neighborhoods.graph;
+  graph.row_begin.push_back(graph.row_begin.back()); // an isolated point: an empty column of L
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(graph);
+  internal::Sparse_matrix identity(laplacian.rows(), laplacian.cols());
+  identity.setIdentity();
+  internal::Sparse_matrix expected = laplacian.transpose() * laplacian + identity;
+  expected.makeCompressed();
+  // On one thread, and with the columns split among the hardware's threads.
+  for (bool in_parallel : {false, true})
+  {
+    SCOPED_TRACE(in_parallel ? "in parallel" : "on one thread");
+    expect_bit_for_bit(internal::gram_plus_identity(laplacian, in_parallel), expected);
+  }
+  EXPECT_EQ(internal::gram_plus_identity(laplacian).coeff(laplacian.rows() - 1, laplacian.cols() - 1), 1.);
 }
 
 TEST(Laplacian, IsIMinusTheMeanOfTheNeighboursEntryForEntry)

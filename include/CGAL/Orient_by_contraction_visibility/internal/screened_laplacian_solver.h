@@ -113,11 +113,11 @@ class Screened_laplacian_solver
 public:
   typedef Screened_matrix<Matrix> Shared_matrix;
 
-  /// With `columns_in_parallel`, Eigen's ConjugateGradient solves the second
-  /// column of X on another thread than the other two.
-  Screened_laplacian_solver(const Sparse_matrix& laplacian, SolverTraits solver_traits,
-                            bool columns_in_parallel = false)
-    : Screened_laplacian_solver(std::make_shared<Shared_matrix>(laplacian), solver_traits, columns_in_parallel)
+  /// With `in_parallel`, L^T L + I is assembled on the hardware's threads,
+  /// and Eigen's ConjugateGradient solves the second column of X on another
+  /// thread than the other two.
+  Screened_laplacian_solver(const Sparse_matrix& laplacian, SolverTraits solver_traits, bool in_parallel = false)
+    : Screened_laplacian_solver(std::make_shared<Shared_matrix>(laplacian, in_parallel), solver_traits, in_parallel)
   {}
 
   /// On a matrix that other solvers may share; the analysis of its pattern
@@ -313,7 +313,7 @@ public:
 
   explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.,
                                              bool in_parallel = false)
-    : m_in_parallel(in_parallel), m_matrix(std::make_shared<Screened_matrix<Sparse_matrix> >(laplacian))
+    : m_in_parallel(in_parallel), m_matrix(std::make_shared<Screened_matrix<Sparse_matrix> >(laplacian, in_parallel))
   {
     if (edge_slope > thick_edge_slope)
     {
@@ -407,11 +407,10 @@ private:
 /// The solver of the screened systems for a `sparse_linear_solver` value;
 /// the default one also reads the graph's mean edge slope.
 template <typename SolverTraits>
-Screened_laplacian_solver<SolverTraits> screened_laplacian_solver(const Sparse_matrix& laplacian,
-                                                                  const SolverTraits& traits, double,
-                                                                  bool columns_in_parallel)
+Screened_laplacian_solver<SolverTraits>
+screened_laplacian_solver(const Sparse_matrix& laplacian, const SolverTraits& traits, double, bool in_parallel)
 {
-  return Screened_laplacian_solver<SolverTraits>(laplacian, traits, columns_in_parallel);
+  return Screened_laplacian_solver<SolverTraits>(laplacian, traits, in_parallel);
 }
 inline Default_screened_laplacian_solver screened_laplacian_solver(const Sparse_matrix& laplacian,
                                                                    Default_sparse_linear_solver, double edge_slope,

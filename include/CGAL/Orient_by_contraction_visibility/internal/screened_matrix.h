@@ -13,6 +13,8 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <future>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -27,64 +29,100 @@ namespace internal {
 /// then the values, write arrays of their final size once; Eigen's product and
 /// sum go through three intermediate matrices grown by reallocation, whose
 /// first touches of fresh memory cost more than the arithmetic (doc/tuning.md,
-/// "One matrix for every system").
-inline Sparse_matrix gram_plus_identity(const Sparse_matrix& laplacian)
+/// "One matrix for every system"). With `in_parallel` each pass splits the
+/// columns among the hardware's threads, which also share the first touches.
+inline Sparse_matrix gram_plus_identity(const Sparse_matrix& laplacian, bool in_parallel = false)
 {
+  typedef Eigen::SparseMatrix<double, Eigen::RowMajor> Row_major;
   const Eigen::Index n = laplacian.cols();
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> rows(laplacian);
-  std::vector<int> position(std::size_t(n), -1); // of each row in the column being assembled
-  std::vector<std::pair<int, double> > column;   // its entries, in the order they appear
+  const Row_major rows(laplacian);
   // Calls `entry(i, value)` for the products L_kj L_ki of column j, in Eigen's order.
   const auto for_each_product = [&](Eigen::Index j, const auto& entry) {
     for (Sparse_matrix::InnerIterator k(laplacian, j); k; ++k)
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator i(rows, k.index()); i; ++i)
+      for (Row_major::InnerIterator i(rows, k.index()); i; ++i)
         entry(int(i.index()), i.value() * k.value());
   };
-  Eigen::Index entries = 0;
-  for (Eigen::Index j = 0; j < n; ++j)
-  {
-    column.clear();
-    position[std::size_t(j)] = 0; // the diagonal is stored in any case
-    for_each_product(j, [&](int i, double) {
-      if (position[std::size_t(i)] < 0)
-      {
-        position[std::size_t(i)] = 0;
-        column.emplace_back(i, 0.);
-      }
-    });
-    for (const std::pair<int, double>& e : column)
-      position[std::size_t(e.first)] = -1;
-    position[std::size_t(j)] = -1;
-    entries += Eigen::Index(column.size()) + 1;
-  }
-  Sparse_matrix result(n, n);
-  result.reserve(entries);
-  for (Eigen::Index j = 0; j < n; ++j)
-  {
-    column.clear();
-    for_each_product(j, [&](int i, double product) {
-      int& at = position[std::size_t(i)];
-      if (at < 0)
-      {
-        at = int(column.size());
-        column.emplace_back(i, product);
-      }
+  // Runs `pass(first, last, position, column)` on consecutive column ranges,
+  // each with its own scratch: `position` of each row in the column being
+  // assembled (all -1 between columns), `column` its entries in the order they appear.
+  const std::size_t parts =
+    in_parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : std::size_t(1);
+  const auto in_parts = [&](const auto& pass) {
+    std::vector<std::future<void> > others;
+    for (std::size_t part = 0; part < parts; ++part)
+    {
+      const Eigen::Index first = n * Eigen::Index(part) / Eigen::Index(parts);
+      const Eigen::Index last = n * Eigen::Index(part + 1) / Eigen::Index(parts);
+      const auto run = [&pass, first, last, n] {
+        std::vector<int> position(std::size_t(n), -1);
+        std::vector<std::pair<int, double> > column;
+        pass(first, last, position, column);
+      };
+      if (part + 1 < parts)
+        others.push_back(std::async(std::launch::async, run));
       else
-        column[std::size_t(at)].second += product;
-    });
-    if (position[std::size_t(j)] < 0)
-      column.emplace_back(int(j), 1.);
-    else
-      column[std::size_t(position[std::size_t(j)])].second += 1.;
-    for (const std::pair<int, double>& e : column)
-      position[std::size_t(e.first)] = -1;
-    std::sort(column.begin(), column.end(),
-              [](const std::pair<int, double>& a, const std::pair<int, double>& b) { return a.first < b.first; });
-    result.startVec(j);
-    for (const std::pair<int, double>& e : column)
-      result.insertBack(e.first, j) = e.second;
-  }
-  result.finalize();
+        run();
+    }
+    for (std::future<void>& other : others)
+      other.get();
+  };
+
+  Sparse_matrix result(n, n);
+  int* const column_begin = result.outerIndexPtr();
+  column_begin[0] = 0;
+  in_parts([&](Eigen::Index first, Eigen::Index last, std::vector<int>& position,
+               std::vector<std::pair<int, double> >& column) {
+    for (Eigen::Index j = first; j < last; ++j)
+    {
+      column.clear();
+      position[std::size_t(j)] = 0; // the diagonal is stored in any case
+      for_each_product(j, [&](int i, double) {
+        if (position[std::size_t(i)] < 0)
+        {
+          position[std::size_t(i)] = 0;
+          column.emplace_back(i, 0.);
+        }
+      });
+      for (const std::pair<int, double>& e : column)
+        position[std::size_t(e.first)] = -1;
+      position[std::size_t(j)] = -1;
+      column_begin[j + 1] = int(column.size()) + 1; // the size of column j, for now
+    }
+  });
+  for (Eigen::Index j = 0; j < n; ++j)
+    column_begin[j + 1] += column_begin[j];
+  result.resizeNonZeros(column_begin[n]);
+  in_parts([&](Eigen::Index first, Eigen::Index last, std::vector<int>& position,
+               std::vector<std::pair<int, double> >& column) {
+    for (Eigen::Index j = first; j < last; ++j)
+    {
+      column.clear();
+      for_each_product(j, [&](int i, double product) {
+        int& at = position[std::size_t(i)];
+        if (at < 0)
+        {
+          at = int(column.size());
+          column.emplace_back(i, product);
+        }
+        else
+          column[std::size_t(at)].second += product;
+      });
+      if (position[std::size_t(j)] < 0)
+        column.emplace_back(int(j), 1.);
+      else
+        column[std::size_t(position[std::size_t(j)])].second += 1.;
+      for (const std::pair<int, double>& e : column)
+        position[std::size_t(e.first)] = -1;
+      std::sort(column.begin(), column.end(),
+                [](const std::pair<int, double>& a, const std::pair<int, double>& b) { return a.first < b.first; });
+      int entry = column_begin[j];
+      for (const std::pair<int, double>& e : column)
+      {
+        result.innerIndexPtr()[entry] = e.first;
+        result.valuePtr()[entry++] = e.second;
+      }
+    }
+  });
   return result;
 }
 
@@ -94,8 +132,9 @@ template <typename Matrix>
 class Screened_matrix
 {
 public:
-  explicit Screened_matrix(const Sparse_matrix& laplacian)
-    : m_matrix(gram_plus_identity(laplacian)), m_gram_diagonal(std::size_t(laplacian.cols())),
+  /// With `in_parallel`, L^T L + I is assembled on the hardware's threads.
+  explicit Screened_matrix(const Sparse_matrix& laplacian, bool in_parallel = false)
+    : m_matrix(gram_plus_identity(laplacian, in_parallel)), m_gram_diagonal(std::size_t(laplacian.cols())),
       m_diagonal_position(std::size_t(laplacian.cols()))
   {
     m_matrix.makeCompressed();

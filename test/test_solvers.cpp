@@ -526,17 +526,18 @@ TEST(ViewSamples, EachViewSeesItsOwnSampleWhateverTheOrder)
   for (const Point& p : sphere.points)
     hash.push_back(internal::coordinate_hash({{p.x(), p.y(), p.z()}}));
   const Point viewpoint(0, 0, 3);
+  internal::Hull_buffers buffers; // one set for every view, as each thread of the voting keeps it
 
   // Share 1 is the whole view.
   std::vector<char> whole, sampled_whole;
   ASSERT_TRUE(internal::mark_visible_points(both, viewpoint, 1., whole));
-  internal::mark_visible_sample(both, hash, 0, viewpoint, 1., 1., sampled_whole);
+  internal::mark_visible_sample(both, hash, 0, viewpoint, 1., 1., sampled_whole, buffers);
   EXPECT_EQ(sampled_whole, whole);
 
   // A share of 0.3: about 30 % of the near hemisphere seen, another sample from another view.
   std::vector<char> view0, view1;
-  internal::mark_visible_sample(both, hash, 0, viewpoint, 0.3, 1., view0);
-  internal::mark_visible_sample(both, hash, 1, viewpoint, 0.3, 1., view1);
+  internal::mark_visible_sample(both, hash, 0, viewpoint, 0.3, 1., view0, buffers);
+  internal::mark_visible_sample(both, hash, 1, viewpoint, 0.3, 1., view1, buffers);
   ASSERT_EQ(view0.size(), 2 * n);
   const auto seen = [&](const std::vector<char>& v) { return std::size_t(std::count(v.begin(), v.begin() + n, 1)); };
   EXPECT_NEAR(double(seen(view0)), 0.3 * double(seen(whole)), 0.05 * double(seen(whole)));
@@ -557,7 +558,7 @@ TEST(ViewSamples, EachViewSeesItsOwnSampleWhateverTheOrder)
     shuffled_hash[k] = hash[order[k]];
   }
   std::vector<char> shuffled_view;
-  internal::mark_visible_sample(shuffled, shuffled_hash, 0, viewpoint, 0.3, 1., shuffled_view);
+  internal::mark_visible_sample(shuffled, shuffled_hash, 0, viewpoint, 0.3, 1., shuffled_view, buffers);
   for (std::size_t k = 0; k < n; ++k)
     ASSERT_EQ(shuffled_view[k], view0[order[k]]) << k;
 }

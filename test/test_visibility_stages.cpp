@@ -207,6 +207,26 @@ TEST(HiddenPointRemoval, SeesTheNearHemisphereOnly)
   EXPECT_EQ(far_seen, 0u);
 }
 
+TEST(HiddenPointRemoval, BuffersKeptFromAnotherViewChangeNothing)
+{
+  // Buffers last used on a larger set from another viewpoint, then on a
+  // degenerate one, see what fresh buffers see.
+  const shapes::Sample large = shapes::sphere(5000, Point(0.1, 0, 0), 0.6, 5);
+  const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.5, 4);
+  internal::Hull_buffers buffers;
+  std::vector<char> fresh, kept;
+  ASSERT_TRUE(internal::mark_visible_points(large.points, Point(2, 1, -1), 1., kept, buffers));
+  EXPECT_FALSE(
+    internal::mark_visible_points(std::vector<Point>(4, Point(1, 1, 1)), Point(1, 1, 1), 1., kept, buffers));
+  for (const Point& viewpoint : {Point(0, 0, 3), Point(-2, 2, 2)})
+  {
+    ASSERT_TRUE(internal::mark_visible_points(sphere.points, viewpoint, 1., fresh));
+    ASSERT_TRUE(internal::mark_visible_points(sphere.points, viewpoint, 1., kept, buffers));
+    EXPECT_EQ(kept, fresh);
+    EXPECT_GT(std::count(kept.begin(), kept.end(), 1), 500);
+  }
+}
+
 TEST(HiddenPointRemoval, DegenerateSetsDoNotThrow)
 {
   std::vector<char> visible;

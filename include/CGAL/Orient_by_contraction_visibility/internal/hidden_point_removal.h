@@ -173,6 +173,23 @@ inline bool strictly_inside_tetrahedron_at_origin(const Ray& a, const Ray& b, co
 /// Points per cell of the grid of directions in possible_hull_vertices().
 constexpr double points_per_direction_cell = 4.;
 
+/// The arrays of one hidden point removal, each of about the size of the
+/// point set, kept from one view to the next on the same thread: the first
+/// write to fresh memory costs a page fault per 4 KB, which took more time
+/// than the cull itself (doc/tuning.md, "Hidden point removal: points proven
+/// inside the hull").
+struct Hull_buffers
+{
+  std::vector<Point> flipped;
+  std::vector<std::size_t> images, candidates, hull_vertices;
+  // possible_hull_vertices()
+  std::vector<Ray> rays;
+  std::vector<std::array<double, 2> > projected;
+  std::vector<char> gridded;
+  std::vector<std::array<long, 2> > cell;
+  std::vector<std::size_t> outermost;
+};
+
 /// Of the points `flipped[i]`, i in `indices`, those that may be vertices of
 /// the hull of them and the origin: each point left out is strictly inside a
 /// tetrahedron of the origin and three of the others, so the hull's vertices
@@ -183,12 +200,14 @@ constexpr double points_per_direction_cell = 4.;
 /// of it) takes the outermost point of each cell; a point is tested against
 /// the two triangles of the outermost points of the four diagonal neighbours
 /// of its cell, then of the four side neighbours (doc/tuning.md, "Hidden
-/// point removal").
-inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>& flipped,
-                                                       const std::vector<std::size_t>& indices)
+/// point removal"). `candidates` receives them; `buffers` holds the
+/// arrays of the cull.
+inline void possible_hull_vertices(const std::vector<Point>& flipped, const std::vector<std::size_t>& indices,
+                                   Hull_buffers& buffers, std::vector<std::size_t>& candidates)
 {
   const std::size_t n = indices.size();
-  std::vector<Ray> rays(n);
+  std::vector<Ray>& rays = buffers.rays;
+  rays.resize(n);
   Vector direction_sum(0., 0., 0.);
   bool lengths_in_range = true;
   for (std::size_t k = 0; k < n; ++k)
@@ -204,7 +223,10 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
   // underflow or overflow (from the viewcube, in the normalized frame: 15 to 50).
   const double sum_length = std::sqrt(direction_sum.squared_length());
   if (!lengths_in_range || !(sum_length > 0.5 * double(n)))
-    return indices;
+  {
+    candidates = indices;
+    return;
+  }
   const Vector axis = direction_sum / sum_length;
   Vector e1 = CGAL::cross_product(axis, std::abs(axis.x()) < 0.6 ? Vector(1., 0., 0.) : Vector(0., 1., 0.));
   e1 = e1 / std::sqrt(e1.squared_length());
@@ -212,8 +234,10 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
 
   // Gnomonic coordinates of the rays within 60 degrees of the axis, then their cells.
   const std::size_t none = std::size_t(-1);
-  std::vector<std::array<double, 2> > projected(n);
-  std::vector<char> gridded(n, 0);
+  std::vector<std::array<double, 2> >& projected = buffers.projected;
+  std::vector<char>& gridded = buffers.gridded;
+  projected.resize(n);
+  gridded.assign(n, 0);
   double low[2] = {0., 0.}, high[2] = {0., 0.};
   std::size_t count = 0;
   for (std::size_t k = 0; k < n; ++k)
@@ -232,9 +256,14 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
   }
   const long side = long(std::sqrt(double(count) / points_per_direction_cell));
   if (side < 3 || !(high[0] > low[0]) || !(high[1] > low[1]))
-    return indices;
-  std::vector<std::array<long, 2> > cell(n);
-  std::vector<std::size_t> outermost(std::size_t(side * side), none); // k of the longest ray of each cell
+  {
+    candidates = indices;
+    return;
+  }
+  std::vector<std::array<long, 2> >& cell = buffers.cell;
+  std::vector<std::size_t>& outermost = buffers.outermost; // k of the longest ray of each cell
+  cell.resize(n);
+  outermost.assign(std::size_t(side * side), none);
   for (std::size_t k = 0; k < n; ++k)
     if (gridded[k])
     {
@@ -255,7 +284,7 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
     const Ray &a = rays[corners[0]], &b = rays[corners[1]], &c = rays[corners[2]], &d = rays[corners[3]];
     return strictly_inside_tetrahedron_at_origin(a, b, c, p) || strictly_inside_tetrahedron_at_origin(a, c, d, p);
   };
-  std::vector<std::size_t> candidates;
+  candidates.clear();
   for (std::size_t k = 0; k < n; ++k)
   {
     if (gridded[k])
@@ -269,6 +298,15 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
     }
     candidates.push_back(indices[k]);
   }
+}
+
+/// possible_hull_vertices() with arrays of its own.
+inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>& flipped,
+                                                       const std::vector<std::size_t>& indices)
+{
+  Hull_buffers buffers;
+  std::vector<std::size_t> candidates;
+  possible_hull_vertices(flipped, indices, buffers, candidates);
   return candidates;
 }
 
@@ -277,25 +315,28 @@ inline std::vector<std::size_t> possible_hull_vertices(const std::vector<Point>&
 /// vertex of the hull of the flipped points and the viewpoint. A point at the
 /// viewpoint itself is hidden. Returns false, with every point hidden, when
 /// the hull cannot be built (for example all points at the viewpoint).
+/// `buffers` holds the arrays of the computation.
 inline bool mark_visible_points(const std::vector<Point>& points, const Point& viewpoint, double radius_exponent,
-                                std::vector<char>& visible)
+                                std::vector<char>& visible, Hull_buffers& buffers)
 {
   visible.assign(points.size(), 0);
-  std::vector<Point> flipped;
+  std::vector<Point>& flipped = buffers.flipped;
   if (!flipped_through_sphere(points, viewpoint, radius_exponent, flipped))
     return false;
-  std::vector<std::size_t> images;
-  images.reserve(points.size());
+  std::vector<std::size_t>& images = buffers.images;
+  images.clear();
   for (std::size_t i = 0; i < points.size(); ++i)
     if ((points[i] - viewpoint).squared_length() > 0.)
       images.push_back(i);
   // The viewpoint, the origin of the flipped frame, is a point of the hull.
   const std::size_t viewpoint_index = flipped.size();
   flipped.push_back(CGAL::ORIGIN);
-  std::vector<std::size_t> candidates = possible_hull_vertices(flipped, images);
+  std::vector<std::size_t>& candidates = buffers.candidates;
+  possible_hull_vertices(flipped, images, buffers, candidates);
   candidates.push_back(viewpoint_index);
 
-  std::vector<std::size_t> hull_vertices;
+  std::vector<std::size_t>& hull_vertices = buffers.hull_vertices;
+  hull_vertices.clear();
   try
   {
     CGAL::extreme_points_3(
@@ -310,6 +351,14 @@ inline bool mark_visible_points(const std::vector<Point>& points, const Point& v
     if (v != viewpoint_index)
       visible[v] = 1;
   return true;
+}
+
+/// mark_visible_points() with arrays of its own.
+inline bool mark_visible_points(const std::vector<Point>& points, const Point& viewpoint, double radius_exponent,
+                                std::vector<char>& visible)
+{
+  Hull_buffers buffers;
+  return mark_visible_points(points, viewpoint, radius_exponent, visible, buffers);
 }
 
 } // namespace internal

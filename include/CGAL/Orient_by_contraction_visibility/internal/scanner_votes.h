@@ -36,8 +36,8 @@ bool facing_votes(const std::vector<Point>& points, const std::vector<Vector>& n
 {
   const std::size_t n = points.size();
   facing.assign(n, 0);
-  const auto mark = [&](std::size_t view, std::vector<char>& visible) {
-    mark_visible_points(points, viewpoints[view], radius_exponent, visible);
+  const auto mark = [&](std::size_t view, Hull_buffers& buffers, std::vector<char>& visible) {
+    mark_visible_points(points, viewpoints[view], radius_exponent, visible, buffers);
   };
   const auto count = [&](std::size_t view, const std::vector<char>& visible) {
     for (std::size_t i = 0; i < n; ++i)

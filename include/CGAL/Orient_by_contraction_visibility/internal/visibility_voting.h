@@ -75,11 +75,11 @@ inline double view_share(std::size_t n, double requested)
 /// pairs outside the sample.
 inline void mark_visible_sample(const std::vector<Point>& both, const std::vector<std::uint64_t>& pair_hash,
                                 std::size_t view, const Point& viewpoint, double share, double radius_exponent,
-                                std::vector<char>& visible)
+                                std::vector<char>& visible, Hull_buffers& buffers)
 {
   if (share >= 1.)
   {
-    mark_visible_points(both, viewpoint, radius_exponent, visible);
+    mark_visible_points(both, viewpoint, radius_exponent, visible, buffers);
     return;
   }
   const std::size_t n = pair_hash.size();
@@ -96,7 +96,7 @@ inline void mark_visible_sample(const std::vector<Point>& both, const std::vecto
   for (std::size_t i : sampled)
     sample.push_back(both[n + i]);
   std::vector<char> sample_visible;
-  mark_visible_points(sample, viewpoint, radius_exponent, sample_visible);
+  mark_visible_points(sample, viewpoint, radius_exponent, sample_visible, buffers);
   visible.assign(2 * n, 0);
   for (std::size_t j = 0; j < sampled.size(); ++j)
   {
@@ -105,10 +105,11 @@ inline void mark_visible_sample(const std::vector<Point>& both, const std::vecto
   }
 }
 
-/// Runs `mark(view, visible)` for each view, in rounds of as many views as
-/// can run at once, then `count(view, visible)` for the views of the round in
-/// order on the calling thread, then `views_done(views so far)`, which stops
-/// (returning false) when it returns false.
+/// Runs `mark(view, buffers, visible)` for each view, in rounds of as many
+/// views as can run at once, then `count(view, visible)` for the views of the
+/// round in order on the calling thread, then `views_done(views so far)`,
+/// which stops (returning false) when it returns false. The views run at once
+/// each have their own `visible` and hull buffers, kept from round to round.
 template <typename ConcurrencyTag, typename Mark, typename Count>
 bool views_in_rounds(std::size_t number_of_views, const Mark& mark, const Count& count,
                      const std::function<bool(std::size_t)>& views_done)
@@ -116,13 +117,14 @@ bool views_in_rounds(std::size_t number_of_views, const Mark& mark, const Count&
   const bool parallel = std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
   const std::size_t round_size = parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : 1;
   std::vector<std::vector<char> > visible(round_size);
+  std::vector<Hull_buffers> buffers(round_size);
   for (std::size_t first = 0; first < number_of_views; first += round_size)
   {
     const std::size_t views = (std::min)(round_size, number_of_views - first);
     CGAL::for_each<ConcurrencyTag>(
       CGAL::make_range(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(views)),
       [&](std::size_t v) {
-        mark(first + v, visible[v]);
+        mark(first + v, buffers[v], visible[v]);
         return true;
       });
     for (std::size_t v = 0; v < views; ++v)
@@ -178,8 +180,8 @@ bool visibility_votes(const std::vector<Point>& points, const std::vector<Point>
     for (const Point& p : points)
       pair_hash.push_back(coordinate_hash({{p.x(), p.y(), p.z()}}));
 
-  const auto mark = [&](std::size_t view, std::vector<char>& visible) {
-    mark_visible_sample(both, pair_hash, view, viewpoints[view], sample_share, radius_exponent, visible);
+  const auto mark = [&](std::size_t view, Hull_buffers& buffers, std::vector<char>& visible) {
+    mark_visible_sample(both, pair_hash, view, viewpoints[view], sample_share, radius_exponent, visible, buffers);
   };
   const auto count = [&](std::size_t view, const std::vector<char>& visible) {
     for (std::size_t i = 0; i < n; ++i)

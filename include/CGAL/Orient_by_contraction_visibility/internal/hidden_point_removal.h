@@ -176,8 +176,8 @@ constexpr double points_per_direction_cell = 4.;
 /// The arrays of one hidden point removal, each of about the size of the
 /// point set, kept from one view to the next on the same thread: the first
 /// write to fresh memory costs a page fault per 4 KB, which took more time
-/// than the cull itself (doc/tuning.md, "Hidden point removal: points proven
-/// inside the hull").
+/// than the cull itself (doc/tuning.md, "Page faults and one-thread work
+/// around the solves").
 struct Hull_buffers
 {
   std::vector<Point> flipped;

@@ -42,11 +42,15 @@ inline Sparse_matrix gram_plus_identity(const Sparse_matrix& laplacian, bool in_
       for (Row_major::InnerIterator i(rows, k.index()); i; ++i)
         entry(int(i.index()), i.value() * k.value());
   };
+  // At least `columns_per_part` columns to a part: a small matrix is not worth a thread.
+  constexpr Eigen::Index columns_per_part = 1024;
+  const std::size_t parts =
+    in_parallel ? (std::max<std::size_t>)(1, (std::min)(std::size_t(std::thread::hardware_concurrency()),
+                                                        std::size_t(n / columns_per_part)))
+                : std::size_t(1);
   // Runs `pass(first, last, position, column)` on consecutive column ranges,
   // each with its own scratch: `position` of each row in the column being
   // assembled (all -1 between columns), `column` its entries in the order they appear.
-  const std::size_t parts =
-    in_parallel ? (std::max<std::size_t>)(1, std::thread::hardware_concurrency()) : std::size_t(1);
   const auto in_parts = [&](const auto& pass) {
     std::vector<std::future<void> > others;
     for (std::size_t part = 0; part < parts; ++part)

@@ -389,6 +389,28 @@ TEST(IncompleteCholesky, PreconditionsTheScreenedSystemsOfASurface)
   EXPECT_LT(ours, eigen + eigen / 5) << ours << " iterations against Eigen's " << eigen;
 }
 
+TEST(IncompleteCholesky, AFactorAfterBreakdownsIsTheFactorOfItsShift)
+{
+  // A screened system breaks down at shifts 0, 0.001, ... before one works;
+  // only the columns a breakdown wrote are scaled again before the next
+  // attempt. The same matrix factorised again starts from the shift that
+  // worked, without a breakdown: the same factor, bit for bit.
+  const Capped_sphere s = capped_sphere(4000, 22);
+  const Sparse matrix = screened_system(s);
+  const Eigen::VectorXd b = internal::to_rows(s.normals).col(2);
+  internal::Zero_fill_incomplete_cholesky factor;
+  factor.compute(matrix);
+  ASSERT_EQ(factor.info(), Eigen::Success);
+  ASSERT_GT(factor.shift(), 0.) << "no breakdown: the test needs one";
+  const Eigen::VectorXd after_breakdowns = factor.solve(b);
+  const double shift = factor.shift();
+  factor.compute(matrix);
+  ASSERT_EQ(factor.shift(), shift);
+  const Eigen::VectorXd at_once = factor.solve(b);
+  for (Eigen::Index i = 0; i < b.size(); ++i)
+    ASSERT_EQ(after_breakdowns(i), at_once(i)) << i;
+}
+
 TEST(IncompleteCholesky, ABreakdownRaisesTheShiftWhichTheNextMatrixStartsFrom)
 {
   // Kershaw's matrix (with 1.6 for his 2 in the corners, still positive

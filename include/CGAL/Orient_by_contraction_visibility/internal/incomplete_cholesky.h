@@ -55,13 +55,15 @@ public:
     std::vector<int> position(std::size_t(m_factor.cols()), -1);
     for (int attempt = 0; attempt < maximum_attempts; ++attempt)
     {
-      if (factorize_with_shift(position))
+      Eigen::Index written = 0;
+      if (factorize_with_shift(position, written))
       {
         m_info = Eigen::Success;
         return *this;
       }
-      // A breakdown is rare: the lower triangle is scaled again rather than kept in a copy.
-      scaled_lower_triangle(matrix);
+      // A breakdown comes within the first few thousand columns of the
+      // screened systems: only the columns it wrote are scaled again.
+      scale_columns(matrix, written);
       m_shift = (std::max)(first_shift, 2. * m_shift);
     }
     m_shift = 0.;
@@ -183,10 +185,25 @@ private:
       m_factor.startVec(j);
       for (typename MatrixType::InnerIterator it(matrix, j); it; ++it)
         if (it.row() >= j)
-          m_factor.insertBack(it.row(), j) = m_scale(it.row()) * it.value() * m_scale(j);
+          m_factor.insertBack(it.row(), j);
     }
     m_factor.finalize();
+    scale_columns(matrix, n);
     return true;
+  }
+
+  /// The values of the first `count` columns of m_factor: those of S A S.
+  template <typename MatrixType>
+  void scale_columns(const MatrixType& matrix, Eigen::Index count)
+  {
+    double* value = m_factor.valuePtr();
+    for (Eigen::Index j = 0; j < count; ++j)
+    {
+      int entry = m_factor.outerIndexPtr()[j];
+      for (typename MatrixType::InnerIterator it(matrix, j); it; ++it)
+        if (it.row() >= j)
+          value[entry++] = m_scale(it.row()) * it.value() * m_scale(j);
+    }
   }
 
   /// Right-looking: column k, once scaled by its pivot, updates each later
@@ -194,8 +211,10 @@ private:
   /// loses L_ik L_jk. Column k's rows are looked up through `position`, set
   /// once per column, while each column j is walked, so the updates and their
   /// order are those of walking column k for each j. `position` is all -1 on
-  /// entry and on return.
-  bool factorize_with_shift(std::vector<int>& position)
+  /// entry and on return. `written` receives the number of leading columns
+  /// whose values it changed: all of them, or up to the last column updated
+  /// before a pivot at or below zero, where it stops and returns false.
+  bool factorize_with_shift(std::vector<int>& position, Eigen::Index& written)
   {
     double* value = m_factor.valuePtr();
     const int* row = m_factor.innerIndexPtr();
@@ -206,6 +225,8 @@ private:
       const double pivot = value[start[k]] + m_shift;
       if (!(pivot > 0.))
         return false;
+      // Column k and the columns it updates, the rows of its pattern (sorted: the last is the largest).
+      written = (std::max)(written, Eigen::Index(row[start[k + 1] - 1]) + 1);
       const double root = std::sqrt(pivot);
       value[start[k]] = root;
       for (int a = start[k] + 1; a < start[k + 1]; ++a)

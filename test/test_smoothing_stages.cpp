@@ -1,9 +1,11 @@
 // Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The stages after the visibility votes, each on its own on analytic shapes:
-// confidence smoothing, majority regions, consistency selection, and the
-// solved subset of large sets with its signs carried to the rest
-// (test_visibility_stages.cpp has the stages up to the votes).
+// confidence smoothing, majority regions, consistency selection, the solved
+// subset of large sets with its signs carried to the rest and the spatial
+// order the solved points are taken in, and the views' samples, whose votes
+// the smoothing weights scale back (test_visibility_stages.cpp has the
+// stages up to the votes).
 
 #include "normalized_points.h"
 #include "shapes.h"
@@ -15,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -256,4 +259,86 @@ TEST(SolvedSubset, CancelStopsCarrying)
     s.points, s.true_normals, solved, solved_oriented, std::vector<int>(solved.size(), 1), 10,
     [&](double) { return ++calls < 2; }, oriented, votes));
   EXPECT_EQ(calls, 2u);
+}
+
+TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursNear)
+{
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<Point> points;
+  for (int t = 0; t < 5000; ++t)
+    points.emplace_back(unit(random), unit(random), unit(random));
+  const std::vector<std::size_t> order = internal::hilbert_order<CGAL::Sequential_tag>(points);
+  std::vector<std::size_t> sorted_order(order);
+  std::sort(sorted_order.begin(), sorted_order.end());
+  std::vector<std::size_t> identity(points.size());
+  std::iota(identity.begin(), identity.end(), std::size_t(0));
+  EXPECT_EQ(sorted_order, identity);
+  const std::vector<Point> ordered = internal::in_order(points, order);
+  EXPECT_EQ(internal::back_from_order(ordered, order), points);
+  const auto mean_step = [](const std::vector<Point>& sequence) {
+    double sum = 0.;
+    for (std::size_t i = 1; i < sequence.size(); ++i)
+      sum += std::sqrt(CGAL::squared_distance(sequence[i - 1], sequence[i]));
+    return sum / double(sequence.size() - 1);
+  };
+  EXPECT_LT(mean_step(ordered), 0.2 * mean_step(points));
+  EXPECT_EQ(internal::hilbert_order<CGAL::Parallel_if_available_tag>(points), order);
+}
+
+TEST(ViewSamples, AtLeastTenThousandPointsOrAll)
+{
+  EXPECT_EQ(internal::view_share(5000, 0.25), 1.);
+  EXPECT_EQ(internal::view_share(20000, 0.25), 0.5);
+  EXPECT_EQ(internal::view_share(40000, 0.25), 0.25);
+  EXPECT_EQ(internal::view_share(40000, 1.), 1.);
+  EXPECT_EQ(internal::view_share(0, 0.25), 1.);
+}
+
+TEST(ViewSamples, EachViewSeesItsOwnSampleWhateverTheOrder)
+{
+  const shapes::Sample sphere = shapes::sphere(12000, Point(0, 0, 0), 0.8, 14);
+  const std::size_t n = sphere.points.size();
+  std::vector<Point> both(sphere.points);
+  for (const Point& p : sphere.points)
+    both.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
+  std::vector<std::uint64_t> hash;
+  for (const Point& p : sphere.points)
+    hash.push_back(internal::coordinate_hash({{p.x(), p.y(), p.z()}}));
+  const Point viewpoint(0, 0, 3);
+  internal::Hull_buffers buffers; // one set for every view, as each thread of the voting keeps it
+
+  // Share 1 is the whole view.
+  std::vector<char> whole, sampled_whole;
+  ASSERT_TRUE(internal::mark_visible_points(both, viewpoint, 1., whole));
+  internal::mark_visible_sample(both, hash, 0, viewpoint, 1., 1., sampled_whole, buffers);
+  EXPECT_EQ(sampled_whole, whole);
+
+  // A share of 0.3: about 30 % of the near hemisphere seen, another sample from another view.
+  std::vector<char> view0, view1;
+  internal::mark_visible_sample(both, hash, 0, viewpoint, 0.3, 1., view0, buffers);
+  internal::mark_visible_sample(both, hash, 1, viewpoint, 0.3, 1., view1, buffers);
+  ASSERT_EQ(view0.size(), 2 * n);
+  const auto seen = [&](const std::vector<char>& v) { return std::size_t(std::count(v.begin(), v.begin() + n, 1)); };
+  EXPECT_NEAR(double(seen(view0)), 0.3 * double(seen(whole)), 0.05 * double(seen(whole)));
+  EXPECT_NE(view0, view1);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_EQ(view0[n + i], 0) << "a contracted point inside the sphere was seen";
+
+  // The same points in another order: the same points seen.
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::shuffle(order.begin(), order.end(), std::mt19937(15));
+  std::vector<Point> shuffled(2 * n);
+  std::vector<std::uint64_t> shuffled_hash(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    shuffled[k] = both[order[k]];
+    shuffled[n + k] = both[n + order[k]];
+    shuffled_hash[k] = hash[order[k]];
+  }
+  std::vector<char> shuffled_view;
+  internal::mark_visible_sample(shuffled, shuffled_hash, 0, viewpoint, 0.3, 1., shuffled_view, buffers);
+  for (std::size_t k = 0; k < n; ++k)
+    ASSERT_EQ(shuffled_view[k], view0[order[k]]) << k;
 }

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sparse solvers of the screened systems (screened_laplacian_solver.h),
 // the matrices they are assembled from (laplacian.h, screened_matrix.h) and
-// their preconditioner (incomplete_cholesky.h), the views' samples of
-// the hidden point removal (visibility_voting.h), and the smoothing's skipped
+// their preconditioner (incomplete_cholesky.h), and the smoothing's skipped
 // scales, each on its own on analytic shapes.
 
 #include "shapes.h"
@@ -526,63 +525,6 @@ TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
     EXPECT_EQ(smoothed, smoothed_exactly);
   }
   EXPECT_EQ(contracted[0], contracted[1]) << "the analysis on a second thread changes nothing";
-}
-
-TEST(ViewSamples, AtLeastTenThousandPointsOrAll)
-{
-  EXPECT_EQ(internal::view_share(5000, 0.25), 1.);
-  EXPECT_EQ(internal::view_share(20000, 0.25), 0.5);
-  EXPECT_EQ(internal::view_share(40000, 0.25), 0.25);
-  EXPECT_EQ(internal::view_share(40000, 1.), 1.);
-  EXPECT_EQ(internal::view_share(0, 0.25), 1.);
-}
-
-TEST(ViewSamples, EachViewSeesItsOwnSampleWhateverTheOrder)
-{
-  const shapes::Sample sphere = shapes::sphere(12000, Point(0, 0, 0), 0.8, 14);
-  const std::size_t n = sphere.points.size();
-  std::vector<Point> both(sphere.points);
-  for (const Point& p : sphere.points)
-    both.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
-  std::vector<std::uint64_t> hash;
-  for (const Point& p : sphere.points)
-    hash.push_back(internal::coordinate_hash({{p.x(), p.y(), p.z()}}));
-  const Point viewpoint(0, 0, 3);
-  internal::Hull_buffers buffers; // one set for every view, as each thread of the voting keeps it
-
-  // Share 1 is the whole view.
-  std::vector<char> whole, sampled_whole;
-  ASSERT_TRUE(internal::mark_visible_points(both, viewpoint, 1., whole));
-  internal::mark_visible_sample(both, hash, 0, viewpoint, 1., 1., sampled_whole, buffers);
-  EXPECT_EQ(sampled_whole, whole);
-
-  // A share of 0.3: about 30 % of the near hemisphere seen, another sample from another view.
-  std::vector<char> view0, view1;
-  internal::mark_visible_sample(both, hash, 0, viewpoint, 0.3, 1., view0, buffers);
-  internal::mark_visible_sample(both, hash, 1, viewpoint, 0.3, 1., view1, buffers);
-  ASSERT_EQ(view0.size(), 2 * n);
-  const auto seen = [&](const std::vector<char>& v) { return std::size_t(std::count(v.begin(), v.begin() + n, 1)); };
-  EXPECT_NEAR(double(seen(view0)), 0.3 * double(seen(whole)), 0.05 * double(seen(whole)));
-  EXPECT_NE(view0, view1);
-  for (std::size_t i = 0; i < n; ++i)
-    EXPECT_EQ(view0[n + i], 0) << "a contracted point inside the sphere was seen";
-
-  // The same points in another order: the same points seen.
-  std::vector<std::size_t> order(n);
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::shuffle(order.begin(), order.end(), std::mt19937(15));
-  std::vector<Point> shuffled(2 * n);
-  std::vector<std::uint64_t> shuffled_hash(n);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    shuffled[k] = both[order[k]];
-    shuffled[n + k] = both[n + order[k]];
-    shuffled_hash[k] = hash[order[k]];
-  }
-  std::vector<char> shuffled_view;
-  internal::mark_visible_sample(shuffled, shuffled_hash, 0, viewpoint, 0.3, 1., shuffled_view, buffers);
-  for (std::size_t k = 0; k < n; ++k)
-    ASSERT_EQ(shuffled_view[k], view0[order[k]]) << k;
 }
 
 TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)

@@ -383,31 +383,6 @@ TEST(HiddenPointRemoval, ThePointsLeftOutOfTheHullAreNeverItsVertices)
   }
 }
 
-TEST(SpatialOrder, IsAPermutationThatKeepsNeighboursNear)
-{
-  std::mt19937 random(9);
-  std::uniform_real_distribution<double> unit(-1., 1.);
-  std::vector<Point> points;
-  for (int t = 0; t < 5000; ++t)
-    points.emplace_back(unit(random), unit(random), unit(random));
-  const std::vector<std::size_t> order = internal::hilbert_order<CGAL::Sequential_tag>(points);
-  std::vector<std::size_t> sorted_order(order);
-  std::sort(sorted_order.begin(), sorted_order.end());
-  std::vector<std::size_t> identity(points.size());
-  std::iota(identity.begin(), identity.end(), std::size_t(0));
-  EXPECT_EQ(sorted_order, identity);
-  const std::vector<Point> ordered = internal::in_order(points, order);
-  EXPECT_EQ(internal::back_from_order(ordered, order), points);
-  const auto mean_step = [](const std::vector<Point>& sequence) {
-    double sum = 0.;
-    for (std::size_t i = 1; i < sequence.size(); ++i)
-      sum += std::sqrt(CGAL::squared_distance(sequence[i - 1], sequence[i]));
-    return sum / double(sequence.size() - 1);
-  };
-  EXPECT_LT(mean_step(ordered), 0.2 * mean_step(points));
-  EXPECT_EQ(internal::hilbert_order<CGAL::Parallel_if_available_tag>(points), order);
-}
-
 TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
 {
   const Contracted_sphere s = contracted_sphere();

@@ -152,11 +152,7 @@ TEST(Laplacian, IsIMinusTheMeanOfTheNeighboursEntryForEntry)
   }
   internal::Sparse_matrix expected(L.rows(), L.cols());
   expected.setFromTriplets(entries.begin(), entries.end());
-  ASSERT_TRUE(L.isCompressed());
-  ASSERT_EQ(L.nonZeros(), expected.nonZeros());
-  EXPECT_TRUE(std::equal(L.outerIndexPtr(), L.outerIndexPtr() + L.cols() + 1, expected.outerIndexPtr()));
-  EXPECT_TRUE(std::equal(L.innerIndexPtr(), L.innerIndexPtr() + L.nonZeros(), expected.innerIndexPtr()));
-  EXPECT_TRUE(std::equal(L.valuePtr(), L.valuePtr() + L.nonZeros(), expected.valuePtr()));
+  expect_bit_for_bit(L, expected);
 }
 
 TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)

@@ -195,6 +195,38 @@ TEST(OpenScans, EachPointFacesItsOwnSensorGivenByTheViewpointMap)
   }
 }
 
+TEST(OpenScans, APointFacesItsOwnSensorThoughOtherScannersSeeItFromBehind)
+{
+  // A room: a floor scanned from four stations inside it, its roof from one above it, both
+  // wavy sheets 10 apart. The four inside stations see the roof from below; its own station
+  // saw each roof point from above. Truth: everything up.
+  shapes::Sample room = shapes::wavy_sheet(3000, 0.05, 0., 3);
+  const shapes::Sample roof = shapes::wavy_sheet(3000, 0.05, 0., 4);
+  for (std::size_t i = 0; i < roof.points.size(); ++i)
+  {
+    room.points.push_back(roof.points[i] + Vector_3(0, 0, 0.5));
+    room.true_normals.push_back(roof.true_normals[i]);
+  }
+  const std::vector<Point_3> stations = {Point_3(-0.5, -0.5, 0.25), Point_3(0.5, -0.5, 0.25),
+                                         Point_3(-0.5, 0.5, 0.25), Point_3(0.5, 0.5, 0.25), Point_3(0, 0, 3)};
+  std::vector<Point_3> sensor;
+  for (const Point_3& p : room.points)
+    sensor.push_back(p.z() > 0.25 ? stations[4] : stations[(p.x() > 0 ? 1 : 0) + (p.y() > 0 ? 2 : 0)]);
+  const auto sensor_map = boost::make_function_property_map<orienters::Indexed_point>(
+    [&](const orienters::Indexed_point& e) { return sensor[std::get<2>(e)]; });
+  const std::vector<Vector_3> normals = ground_truth::pca_normals(room.points, 18);
+  EXPECT_GE(ground_truth::outward_share(
+              orienters::contraction_visibility(room.points, normals, nullptr,
+                                                CGAL::parameters::viewpoints(stations).viewpoint_map(sensor_map)),
+              room.true_normals),
+            0.99);
+  // The positions alone turn the roof down.
+  EXPECT_LT(ground_truth::outward_share(orienters::contraction_visibility(room.points, normals, nullptr,
+                                                                          CGAL::parameters::viewpoints(stations)),
+                                        room.true_normals),
+            0.9);
+}
+
 TEST(OpenScans, EveryViewcubeSizeOrientsASphere)
 {
   const shapes::Sample sphere = shapes::sphere(5000, Point_3(1, 2, 3), 2., 4);

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -435,6 +436,18 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
   std::vector<double> side(sphere.points.size(), 0.);
   internal::add_facing_votes(normals, sphere.points, {}, sensors, 3., side);
   for (std::size_t i = 0; i < side.size(); ++i)
+    EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;
+
+  // Scanners that see each point from behind (a thin sheet) do not outvote the sensor that took it;
+  // a point without a finite sensor position keeps their votes.
+  std::vector<int> against(sphere.points.size());
+  for (std::size_t i = 0; i < against.size(); ++i)
+    against[i] = i % 2 ? -2 : 2;
+  sensors[0] = Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.);
+  side.assign(sphere.points.size(), 0.);
+  internal::add_facing_votes(normals, sphere.points, against, sensors, 3., side);
+  EXPECT_EQ(side[0], 6.);
+  for (std::size_t i = 1; i < side.size(); ++i)
     EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;
 }
 

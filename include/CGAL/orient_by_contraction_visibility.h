@@ -125,8 +125,9 @@ namespace CGAL {
        \cgalParamDescription{a property map associating with each point the position of the sensor
                              that acquired it, in the points' own coordinates (E57 and many PLY
                              exports carry it): the point votes for the side of its normal facing
-                             its sensor, as much as all the viewpoints agreeing. A non-finite
-                             position gives no vote}
+                             its sensor, as much as all the viewpoints agreeing, instead of the
+                             facing votes of the given `viewpoints` (another scanner may see a thin
+                             sheet from behind). A non-finite position gives no vote of its own}
        \cgalParamType{a model of `ReadablePropertyMap` with a value type with `x()`, `y()`, `z()`}
        \cgalParamDefault{none}
      \cgalParamNEnd

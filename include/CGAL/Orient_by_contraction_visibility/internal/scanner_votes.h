@@ -5,7 +5,7 @@
 // front of what it scans, so a point that a given viewpoint sees (the hidden
 // point removal of the input points alone) votes for the side of its normal
 // that faces the viewpoint; a point whose own sensor position is known votes
-// for the side facing it. These votes do not need an inside: they decide open
+// for the side facing it instead. These votes do not need an inside: they decide open
 // sheets, where the contraction moves a point within its sheet and the
 // visibility of the input and contracted points (the paper's votes) says
 // nothing. They are added to the paper's votes, in the same units (side votes
@@ -47,18 +47,19 @@ bool facing_votes(const std::vector<Point>& points, const std::vector<Vector>& n
   return views_in_rounds<ConcurrencyTag>(viewpoints.size(), mark, count, views_done);
 }
 
-/// Adds `weight` times each point's facing vote to `side`: the vote of the
-/// given viewpoints (`facing`, may be empty) and of the point's own sensor
-/// (`sensors`, one position per point, may be empty).
+/// Adds `weight` times each point's facing vote to `side`: the vote of its
+/// own sensor (`sensors`, one position per point, may be empty), else that of
+/// the given viewpoints (`facing`, may be empty). The sensor that took a point
+/// saw its front, while another scanner may see a thin sheet from behind; a
+/// non-finite sensor position gives no vote.
 inline void add_facing_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
                              const std::vector<int>& facing, const std::vector<Point>& sensors, double weight,
                              std::vector<double>& side)
 {
   for (std::size_t i = 0; i < side.size(); ++i)
   {
-    int vote = facing.empty() ? 0 : facing[i];
-    if (!sensors.empty())
-      vote += facing_side(normals[i], points[i], sensors[i]);
+    const int own = sensors.empty() ? 0 : facing_side(normals[i], points[i], sensors[i]);
+    const int vote = own != 0 ? own : (facing.empty() ? 0 : facing[i]);
     side[i] += weight * double(vote);
   }
 }

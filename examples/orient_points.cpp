@@ -127,6 +127,8 @@ private:
     file_points_ = std::move(input.file_points);
     if (!o_.sensor_properties[0].empty())
       op::check_sensor_properties(file_points_, o_.sensor_properties, o_.input);
+    if (!o_.scan_index_property.empty())
+      op::check_scan_indices(file_points_, o_.scan_index_property, scanners_.size(), o_.input);
     const std::vector<std::string> properties = file_points_.base().properties();
     if (o_.confidence && std::count(properties.begin(), properties.end(), "confidence") > 0 &&
         !file_points_.property_map<int>("confidence").second)
@@ -247,9 +249,10 @@ private:
     bar_.start("orient");
     std::vector<int> votes(size_, 0);
     // By index in file_points_, as the entries (thinning renumbers both alike).
-    const std::vector<Point> sensors = o_.sensor_properties[0].empty()
-                                         ? std::vector<Point>()
-                                         : op::sensor_positions(file_points_, o_.sensor_properties);
+    const std::vector<Point> sensors =
+      !o_.sensor_properties[0].empty()  ? op::sensor_positions(file_points_, o_.sensor_properties)
+      : !o_.scan_index_property.empty() ? op::scanner_of_each_point(file_points_, o_.scan_index_property, scanners_)
+                                        : std::vector<Point>();
     op::with_orienter_parameters(o_, scanners_, sensors, votes, progress(), [&](const auto& np) {
       const auto first_unoriented = CGAL::orient_by_contraction_visibility<Concurrency>(work_, np);
       oriented_ = std::size_t(first_unoriented - work_.begin());
@@ -264,9 +267,11 @@ private:
                        (scanners_.empty() ? std::to_string(o_.viewpoint_count) + " viewpoints"
                                           : std::to_string(scanners_.size()) +
                                               (scanners_.size() == 1 ? " scanner position" : " scanner positions"));
-    if (!sensors.empty())
+    if (!o_.sensor_properties[0].empty())
       text += ", the scanner of each point from " + o_.sensor_properties[0] + ", " + o_.sensor_properties[1] + ", " +
               o_.sensor_properties[2];
+    else if (!o_.scan_index_property.empty())
+      text += ", the scanner of each point numbered by " + o_.scan_index_property;
     if (oriented_ > 0)
       text += " (" + std::to_string(voted) + " points got a non-zero vote)";
     return text;

@@ -35,6 +35,11 @@ elseif(name STREQUAL "viewpoints_file_garbage")
   file(WRITE "${WORK}/views.xyz" "1 1 1\n1 one 1\n")
 elseif(name STREQUAL "viewpoints_file_empty")
   file(WRITE "${WORK}/views.xyz" "# nothing\n\n")
+elseif(name MATCHES "^scan_index")
+  file(WRITE "${WORK}/scanners.xyz" "0 0 5\n0 0 -5\n")
+  file(WRITE "${WORK}/scans.ply" "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+             "property float z\nproperty int scan\nend_header\n0 0 0 0\n1 0 0 1\n0 1 0 2\n0 0 1 0\n")
+  file(WRITE "${WORK}/scans.xyz" "0 0 0 0\n1 0 0 0.5\n0 1 0 1\n0 0 1 1\n")
 elseif(name STREQUAL "normals_input_colours")
   sphere(colours.xyz 1500 --colours)
 elseif(name STREQUAL "confidence_of_another_type")
@@ -86,6 +91,9 @@ set(error_cases
   "viewpoints_file_garbage|@IN@ @TARGETS@ --viewpoints-file @WORK@/views.xyz|line 2"
   "viewpoints_file_empty|@IN@ @TARGETS@ --viewpoints-file @WORK@/views.xyz|holds no viewpoint"
   "sensor_properties_missing|@IN@ @TARGETS@ --sensor-properties scanner_x,scanner_y,scanner_z|INPUT '@IN@' has no float or double property 'scanner_x' (--sensor-properties)"
+  "scan_index_property_missing|@IN@ @TARGETS@ --viewpoints-file @WORK@/scanners.xyz --scan-index-property scan|INPUT '@IN@' has no property 'scan' (--scan-index-property)"
+  "scan_index_out_of_range|@WORK@/scans.ply @TARGETS@ --viewpoints-file @WORK@/scanners.xyz --scan-index-property scan|point 3: scan index 2 ('scan') is not one of the 2 positions of --viewpoints-file (0 to 1)"
+  "scan_index_not_whole|@WORK@/scans.xyz @TARGETS@ --viewpoints-file @WORK@/scanners.xyz --scan-index-property column_4|point 2: scan index 0.5 ('column_4')"
   "normals_input_without_normals|@IN@ @TARGETS@ --normals input|has no normals"
   "normals_input_colours|@WORK@/colours.xyz @TARGETS@ --normals input|has no normals (--normals input needs them): its columns 4-6 are colours"
   "confidence_of_another_type|@WORK@/float_confidence.ply -o @OUT@ --confidence|has a property \"confidence\" that is not an int"

@@ -34,7 +34,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     remove_outliers simplify
     normals_pca normal_neighbors_auto normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
-    confidence viewpoints_6 viewpoints_26 viewpoints_file sensor_properties weights solved_points
+    confidence viewpoints_6 viewpoints_26 viewpoints_file sensor_properties scan_index_property weights
+    solved_points
     # Poisson and picture.
     reconstruct_off reconstruct_ply reconstruct_obj trim_open_surface failed_reconstruction_keeps_output render render_back_facing
     render_unoriented_grey render_up_guessed
@@ -47,7 +48,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     error_missing_input error_input_is_folder error_empty_input error_garbage_xyz error_garbage_ply error_truncated_ply
     error_ply_property_before_element error_ply_mixed_coordinate_types error_input_extension error_output_folder_missing
     error_thinning_leaves_too_few error_viewpoints_file_missing error_viewpoints_file_garbage error_viewpoints_file_empty
-    error_sensor_properties_missing
+    error_sensor_properties_missing error_scan_index_property_missing error_scan_index_out_of_range
+    error_scan_index_not_whole
     error_normals_input_without_normals error_normals_input_colours error_confidence_of_another_type error_same_target
     error_output_is_input error_output_is_input_by_another_path error_mesh_is_input
     error_too_few_points_for_jet error_too_few_points_to_reconstruct error_points_all_equal
@@ -388,6 +390,51 @@ elseif(CASE STREQUAL "sensor_properties")
     message(FATAL_ERROR "the sheets came out as their scanners see them without the scanners:\n${out}${err}")
   endif()
 
+elseif(CASE STREQUAL "scan_index_property")
+  # A room (bumpy 40 x 40 sheets 10 apart, as in sensor_properties): its floor
+  # scanned from four stations inside, scans 0-3 by quarter, its roof from
+  # above, scan 4. The four inside stations also see the roof from below, so
+  # the positions alone turn it down; numbered by its scan, each point faces
+  # its own station and the roof comes out up (reference.xyz). A PLY uchar
+  # property, or an .xyz file's fourth column.
+  set(points "")
+  set(reference "")
+  foreach(sheet 0 1)
+    foreach(x RANGE 39)
+      foreach(y RANGE 39)
+        math(EXPR bump "(${x} * 7 + ${y} * 3) % 3 * 25")
+        if(sheet EQUAL 0)
+          math(EXPR scan "${x} / 20 + ${y} / 20 * 2")
+          string(APPEND points "${x} ${y} 0.${bump} ${scan}\n")
+          string(APPEND reference "${x} ${y} 0.${bump} 0 0 1\n")
+        else()
+          string(APPEND points "${x} ${y} 10.${bump} 4\n")
+          string(APPEND reference "${x} ${y} 10.${bump} 0 0 1\n")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  file(WRITE "${WORK}/room.ply" "ply\nformat ascii 1.0\nelement vertex 3200\nproperty float x\nproperty float y\n"
+             "property float z\nproperty uchar scan\nend_header\n${points}")
+  file(WRITE "${WORK}/room.xyz" "${points}")
+  file(WRITE "${WORK}/scanners.xyz" "# scans 0-3 inside, 4 above the roof\n10 10 5\n30 10 5\n10 30 5\n30 30 5\n20 20 60\n")
+  file(WRITE "${WORK}/reference.xyz" "${reference}")
+  tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${OUT}" --viewpoints-file "${WORK}/scanners.xyz"
+                            --scan-index-property scan
+                  CHECK_ARGS normals "${WORK}/reference.xyz" "${OUT}" 0.99)
+  if(NOT err MATCHES "5 scanner positions, the scanner of each point numbered by scan")
+    message(FATAL_ERROR "stderr does not report the scanner of each point:\n${err}")
+  endif()
+  tool_then_check(TOOL_ARGS "${WORK}/room.xyz" -o "${WORK}/from_xyz.ply" --viewpoints-file "${WORK}/scanners.xyz"
+                            --scan-index-property column_4 --simplify 2
+                  CHECK_ARGS normals "${WORK}/reference.xyz" "${WORK}/from_xyz.ply" 0.99 --subset)
+  tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${WORK}/positions_only.ply" --viewpoints-file "${WORK}/scanners.xyz")
+  execute_process(COMMAND "${CHECK}" normals "${WORK}/reference.xyz" "${WORK}/positions_only.ply" 0.9
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "the roof came out up from the positions alone:\n${out}${err}")
+  endif()
+
 elseif(CASE STREQUAL "solved_points")
   sphere(sphere.xyz 3000)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --solved-points 800
@@ -519,6 +566,7 @@ elseif(CASE STREQUAL "help")
   endif()
   foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --mesh-resolution --trim --render --size --view --up --quiet --remove-outliers --simplify
                  --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file --sensor-properties
+                 --scan-index-property
                  --hpr-exponent --attraction-weight --contraction-weight --confidence-scales --mst-neighbors --help)
     string(FIND "${out}" "  ${option} " at)
     if(at EQUAL -1)

@@ -114,6 +114,11 @@ Orientation:
                              hold each point's scanner position in INPUT's
                              coordinates: each point gets the side of its
                              normal that faces its own scanner
+  --scan-index-property NAME the name of INPUT's property (a PLY integer
+                             property, or an .xyz file's column_N) that
+                             numbers each point's scanner among the lines of
+                             --viewpoints-file, the first 0: each point gets
+                             the side of its normal that faces its own scanner
   --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
                              (default @G@; G > 0)
   --attraction-weight W      W_H of the contraction (default @WH@; W > 0)

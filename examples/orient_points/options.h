@@ -47,6 +47,7 @@ struct Options
   std::size_t viewpoint_count = 14;
   std::string viewpoints_file;
   std::array<std::string, 3> sensor_properties; // empty names: none
+  std::string scan_index_property;              // empty: none
   double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
   std::optional<double> contraction_weight;
@@ -277,6 +278,12 @@ inline Options parse_options(int argc, char** argv)
       o.viewpoints_file = next();
     else if (name == "--sensor-properties")
       o.sensor_properties = three_fields(name, next(), "three property names X,Y,Z");
+    else if (name == "--scan-index-property")
+    {
+      o.scan_index_property = next();
+      if (o.scan_index_property.empty())
+        throw Error("--scan-index-property expects the name of a property of INPUT");
+    }
     else if (name == "--hpr-exponent")
     {
       o.hpr_exponent = parse_double(name, next());
@@ -418,14 +425,18 @@ inline Options parse_options(int argc, char** argv)
 
   if (given_viewpoints && !o.viewpoints_file.empty())
     throw Error("give either --viewpoints or --viewpoints-file, not both");
+  if (!o.scan_index_property.empty() && o.viewpoints_file.empty())
+    throw Error("--scan-index-property needs --viewpoints-file, whose lines are the positions it numbers");
+  if (!o.scan_index_property.empty() && !o.sensor_properties[0].empty())
+    throw Error("give either --sensor-properties or --scan-index-property, not both");
   const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() || given_weights ||
-                          o.contraction_weight || given_solved_points || !o.sensor_properties[0].empty();
+                          o.contraction_weight || given_solved_points || !o.sensor_properties[0].empty() ||
+                          !o.scan_index_property.empty();
   if (o.method != Method::contraction_visibility)
   {
     if (cv_options)
-      throw Error("--neighbors, --viewpoints(-file), --sensor-properties, --hpr-exponent, --solved-points and the "
-                  "weights apply to "
-                  "--method contraction-visibility only");
+      throw Error("--neighbors, --viewpoints(-file), --sensor-properties, --scan-index-property, --hpr-exponent, "
+                  "--solved-points and the weights apply to --method contraction-visibility only");
     if (o.confidence)
       throw Error("--confidence needs --method contraction-visibility (the votes come from it)");
   }

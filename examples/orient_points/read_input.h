@@ -359,6 +359,59 @@ inline std::vector<Point> sensor_positions(const Point_set& points, const std::a
   return sensors;
 }
 
+/// The values of INPUT's property `name` as read: any of PLY's integer types,
+/// or a float or double column (an .xyz file's column_N). False if INPUT has
+/// no such property.
+inline bool property_values(const Point_set& points, const std::string& name, std::vector<double>& values)
+{
+  const auto read_as = [&](auto type) {
+    const auto map = points.property_map<decltype(type)>(name);
+    if (!map.second)
+      return false;
+    values.clear();
+    values.reserve(points.size());
+    for (Point_set::Index i : points)
+      values.push_back(double(map.first[i]));
+    return true;
+  };
+  return read_as(int()) || read_as((unsigned int)(0)) || read_as(short()) || read_as((unsigned short)(0)) ||
+         read_as((signed char)(0)) || read_as((unsigned char)(0)) || read_as(double()) || read_as(float());
+}
+
+/// Throws Error unless INPUT has a property `name` (--scan-index-property)
+/// whose every value is a whole number from 0 to `count` - 1: the line of
+/// --viewpoints-file that holds the point's scanner, its first position 0.
+inline void check_scan_indices(const Point_set& points, const std::string& name, std::size_t count,
+                               const std::string& path)
+{
+  std::vector<double> indices;
+  if (!property_values(points, name, indices))
+    throw Error("INPUT '" + path + "' has no property '" + name + "' (--scan-index-property)");
+  for (std::size_t i = 0; i < indices.size(); ++i)
+    if (!(indices[i] >= 0. && indices[i] < double(count) && std::floor(indices[i]) == indices[i]))
+    {
+      std::ostringstream value;
+      value << indices[i];
+      throw Error("INPUT '" + path + "', point " + std::to_string(i + 1) + ": scan index " + value.str() + " ('" +
+                  name + "') is not one of the " + std::to_string(count) + " positions of --viewpoints-file (0 to " +
+                  std::to_string(count - 1) + ")");
+    }
+}
+
+/// The scanner position of each point of `points`, in its order: the one of
+/// `scanners` that its property `name` numbers, checked by check_scan_indices().
+inline std::vector<Point> scanner_of_each_point(const Point_set& points, const std::string& name,
+                                                const std::vector<Point>& scanners)
+{
+  std::vector<double> indices;
+  property_values(points, name, indices);
+  std::vector<Point> sensors;
+  sensors.reserve(indices.size());
+  for (double index : indices)
+    sensors.push_back(scanners[std::size_t(index)]);
+  return sensors;
+}
+
 /// Reads INPUT (a checked file) with CGAL::IO::read_point_set(). `chatter`
 /// is where CGAL's messages go: its first line explains a failed read.
 /// Throws Error when the file is not a valid point file, holds no point, or

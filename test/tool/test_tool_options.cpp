@@ -105,6 +105,13 @@ const Error_row option_error_rows[] = {
    "--sensor-properties expects three property names X,Y,Z, not 'sx,,sz'"},
   {"sensor_properties_with_mst", "--method mst --sensor-properties sx,sy,sz",
    "apply to --method contraction-visibility only"},
+  {"scan_index_empty", "--viewpoints-file views.xyz --scan-index-property=",
+   "--scan-index-property expects the name of a property of INPUT"},
+  {"scan_index_without_positions", "--scan-index-property scan", "--scan-index-property needs --viewpoints-file"},
+  {"scan_index_with_sensors", "--viewpoints-file views.xyz --scan-index-property scan --sensor-properties sx,sy,sz",
+   "give either --sensor-properties or --scan-index-property, not both"},
+  {"scan_index_with_mst", "--method mst --viewpoints-file views.xyz --scan-index-property scan",
+   "apply to --method contraction-visibility only"},
   {"normals_unknown", "--normals magic", "--normals must be jet, pca or input"},
   {"method_unknown", "--method magic", "--method must be"},
   {"mst_option_with_cv", "--mst-neighbors 12", "--mst-neighbors applies to --method mst only"},
@@ -183,8 +190,8 @@ std::string describe(const op::Options& o)
      << "\nnormal_neighbors=" << (o.normal_neighbors ? std::to_string(*o.normal_neighbors) : "auto")
      << "\nmethod=" << int(o.method) << "\nneighbors=" << o.neighbors << "\nviewpoint_count=" << o.viewpoint_count
      << "\nviewpoints_file=" << o.viewpoints_file << "\nsensor_properties=" << o.sensor_properties[0] << ";"
-     << o.sensor_properties[1] << ";" << o.sensor_properties[2] << "\nhpr_exponent=" << o.hpr_exponent
-     << "\nattraction_weight=" << o.attraction_weight
+     << o.sensor_properties[1] << ";" << o.sensor_properties[2] << "\nscan_index_property=" << o.scan_index_property
+     << "\nhpr_exponent=" << o.hpr_exponent << "\nattraction_weight=" << o.attraction_weight
      << "\ncontraction_weight=" << optional_number(o.contraction_weight) << "\nconfidence_scales=";
   for (double a : o.confidence_scales)
     os << a << ";";
@@ -244,6 +251,12 @@ const Parsed_row parsed_rows[] = {
   {"sensor_properties", "in.xyz -o out.ply --sensor-properties scanner_x,scanner_y,scanner_z",
    [](op::Options& o) {
      o.sensor_properties = {{"scanner_x", "scanner_y", "scanner_z"}};
+   }},
+  {"scan_index_property", "in.ply -o out.ply --viewpoints-file views.xyz --scan-index-property scan",
+   [](op::Options& o) {
+     o.input = "in.ply";
+     o.viewpoints_file = "views.xyz";
+     o.scan_index_property = "scan";
    }},
   {"method_mst", "in.xyz -o out.ply --method mst --mst-neighbors 2",
    [](op::Options& o) {

@@ -134,6 +134,19 @@ TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
   EXPECT_EQ(internal::gram_plus_identity(laplacian).coeff(laplacian.rows() - 1, laplacian.cols() - 1), 1.);
 }
 
+TEST(Laplacian, RowsSumToZeroAndSkipIsolatedPoints)
+{
+  internal::Neighbor_graph graph;
+  graph.row_begin = {0, 2, 3, 4, 4};
+  graph.neighbors = {1, 2, 0, 0};
+  const internal::Sparse_matrix L = internal::combinatorial_laplacian(graph);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(4);
+  EXPECT_LT((L * ones).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(L.coeff(0, 0), 1.);
+  EXPECT_DOUBLE_EQ(L.coeff(0, 1), -0.5);
+  EXPECT_EQ(L.row(3).norm(), 0.);
+}
+
 TEST(Laplacian, IsIMinusTheMeanOfTheNeighboursEntryForEntry)
 {
   const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);

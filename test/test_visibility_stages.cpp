@@ -157,19 +157,6 @@ TEST(Neighborhoods, GraphIsSymmetricAndComponentsAreSeparated)
   EXPECT_NE(component.front(), component.back());
 }
 
-TEST(Laplacian, RowsSumToZeroAndSkipIsolatedPoints)
-{
-  internal::Neighbor_graph graph;
-  graph.row_begin = {0, 2, 3, 4, 4};
-  graph.neighbors = {1, 2, 0, 0};
-  const internal::Sparse_matrix L = internal::combinatorial_laplacian(graph);
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(4);
-  EXPECT_LT((L * ones).norm(), 1e-12);
-  EXPECT_DOUBLE_EQ(L.coeff(0, 0), 1.);
-  EXPECT_DOUBLE_EQ(L.coeff(0, 1), -0.5);
-  EXPECT_EQ(L.row(3).norm(), 0.);
-}
-
 TEST(Contraction, MovesSpherePointsInwardOnAverage)
 {
   const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 1., 3);

@@ -121,6 +121,33 @@ function(expect_no_temporaries)
   endif()
 endfunction()
 
+# The bumpy 40 x 40 floor and roof (z 0, 0.25 or 0.5 over a unit grid, 10
+# apart) of the room cases: sets `points` to the lines "x y z COLUMNS" and
+# `reference` to the lines "x y z NORMAL", floor first. In FLOOR_COLUMNS,
+# @QUARTER@ is the point's quarter of the floor, 0-3.
+function(room floor_columns roof_columns floor_normal roof_normal)
+  set(points "")
+  set(reference "")
+  foreach(sheet 0 1)
+    foreach(x RANGE 39)
+      foreach(y RANGE 39)
+        math(EXPR bump "(${x} * 7 + ${y} * 3) % 3 * 25")
+        if(sheet EQUAL 0)
+          math(EXPR quarter "${x} / 20 + ${y} / 20 * 2")
+          string(REPLACE "@QUARTER@" "${quarter}" columns "${floor_columns}")
+          string(APPEND points "${x} ${y} 0.${bump} ${columns}\n")
+          string(APPEND reference "${x} ${y} 0.${bump} ${floor_normal}\n")
+        else()
+          string(APPEND points "${x} ${y} 10.${bump} ${roof_columns}\n")
+          string(APPEND reference "${x} ${y} 10.${bump} ${roof_normal}\n")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  set(points "${points}" PARENT_SCOPE)
+  set(reference "${reference}" PARENT_SCOPE)
+endfunction()
+
 set(sentinel "not written by orient_points\n")
 set(OUT "${WORK}/out.ply")
 set(MESH "${WORK}/mesh.off")
@@ -347,29 +374,12 @@ elseif(CASE STREQUAL "viewpoints_file")
   endif()
 
 elseif(CASE STREQUAL "sensor_properties")
-  # A floor and a ceiling 10 apart (bumpy 40 x 40 sheets: z 0, 0.25 or 0.5
-  # over a unit grid), the floor scanned from 100 above, the ceiling from 100
-  # below, each point's scanner in its float properties sx sy sz. No single
-  # position turns the floor up and the ceiling down; each point's does
-  # (reference.xyz).
-  set(ply "")
-  set(reference "")
-  foreach(sheet 0 1)
-    foreach(x RANGE 39)
-      foreach(y RANGE 39)
-        math(EXPR bump "(${x} * 7 + ${y} * 3) % 3 * 25")
-        if(sheet EQUAL 0)
-          string(APPEND ply "${x} ${y} 0.${bump} 20 20 100\n")
-          string(APPEND reference "${x} ${y} 0.${bump} 0 0 1\n")
-        else()
-          string(APPEND ply "${x} ${y} 10.${bump} 20 20 -100\n")
-          string(APPEND reference "${x} ${y} 10.${bump} 0 0 -1\n")
-        endif()
-      endforeach()
-    endforeach()
-  endforeach()
+  # The room's floor scanned from 100 above, its ceiling from 100 below, each
+  # point's scanner in its float properties sx sy sz. No single position turns
+  # the floor up and the ceiling down; each point's does (reference.xyz).
+  room("20 20 100" "20 20 -100" "0 0 1" "0 0 -1")
   file(WRITE "${WORK}/room.ply" "ply\nformat ascii 1.0\nelement vertex 3200\nproperty float x\nproperty float y\n"
-             "property float z\nproperty float sx\nproperty float sy\nproperty float sz\nend_header\n${ply}")
+             "property float z\nproperty float sx\nproperty float sy\nproperty float sz\nend_header\n${points}")
   file(WRITE "${WORK}/reference.xyz" "${reference}")
   tool_then_check(TOOL_ARGS "${WORK}/room.ply" -o "${OUT}" --sensor-properties sx,sy,sz
                   CHECK_ARGS normals "${WORK}/reference.xyz" "${OUT}" 0.99)
@@ -391,29 +401,12 @@ elseif(CASE STREQUAL "sensor_properties")
   endif()
 
 elseif(CASE STREQUAL "scan_index_property")
-  # A room (bumpy 40 x 40 sheets 10 apart, as in sensor_properties): its floor
-  # scanned from four stations inside, scans 0-3 by quarter, its roof from
-  # above, scan 4. The four inside stations also see the roof from below, so
-  # the positions alone turn it down; numbered by its scan, each point faces
-  # its own station and the roof comes out up (reference.xyz). A PLY uchar
-  # property, or an .xyz file's fourth column.
-  set(points "")
-  set(reference "")
-  foreach(sheet 0 1)
-    foreach(x RANGE 39)
-      foreach(y RANGE 39)
-        math(EXPR bump "(${x} * 7 + ${y} * 3) % 3 * 25")
-        if(sheet EQUAL 0)
-          math(EXPR scan "${x} / 20 + ${y} / 20 * 2")
-          string(APPEND points "${x} ${y} 0.${bump} ${scan}\n")
-          string(APPEND reference "${x} ${y} 0.${bump} 0 0 1\n")
-        else()
-          string(APPEND points "${x} ${y} 10.${bump} 4\n")
-          string(APPEND reference "${x} ${y} 10.${bump} 0 0 1\n")
-        endif()
-      endforeach()
-    endforeach()
-  endforeach()
+  # The room's floor scanned from four stations inside, scans 0-3 by quarter,
+  # its roof from above, scan 4. The four inside stations also see the roof
+  # from below, so the positions alone turn it down; numbered by its scan, each
+  # point faces its own station and the roof comes out up (reference.xyz). A
+  # PLY uchar property, or an .xyz file's fourth column.
+  room("@QUARTER@" "4" "0 0 1" "0 0 1")
   file(WRITE "${WORK}/room.ply" "ply\nformat ascii 1.0\nelement vertex 3200\nproperty float x\nproperty float y\n"
              "property float z\nproperty uchar scan\nend_header\n${points}")
   file(WRITE "${WORK}/room.xyz" "${points}")

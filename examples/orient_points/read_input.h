@@ -338,27 +338,6 @@ inline void check_sensor_properties(const Point_set& points, const std::array<st
       throw Error("INPUT '" + path + "' has no float or double property '" + name + "' (--sensor-properties)");
 }
 
-/// The scanner position of each point of `points`, in its order, from its
-/// three properties `names`, checked by check_sensor_properties().
-inline std::vector<Point> sensor_positions(const Point_set& points, const std::array<std::string, 3>& names)
-{
-  std::array<std::vector<double>, 3> coordinates;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    std::vector<double>& c = coordinates[axis];
-    c.reserve(points.size());
-    const auto as_double = points.property_map<double>(names[axis]);
-    const auto as_float = points.property_map<float>(names[axis]);
-    for (Point_set::Index i : points)
-      c.push_back(as_double.second ? as_double.first[i] : double(as_float.first[i]));
-  }
-  std::vector<Point> sensors;
-  sensors.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    sensors.emplace_back(coordinates[0][i], coordinates[1][i], coordinates[2][i]);
-  return sensors;
-}
-
 /// The values of INPUT's property `name` as read: any of PLY's integer types,
 /// or a float or double column (an .xyz file's column_N). False if INPUT has
 /// no such property.
@@ -376,6 +355,20 @@ inline bool property_values(const Point_set& points, const std::string& name, st
   };
   return read_as(int()) || read_as((unsigned int)(0)) || read_as(short()) || read_as((unsigned short)(0)) ||
          read_as((signed char)(0)) || read_as((unsigned char)(0)) || read_as(double()) || read_as(float());
+}
+
+/// The scanner position of each point of `points`, in its order, from its
+/// three properties `names`, checked by check_sensor_properties().
+inline std::vector<Point> sensor_positions(const Point_set& points, const std::array<std::string, 3>& names)
+{
+  std::array<std::vector<double>, 3> coordinates;
+  for (int axis = 0; axis < 3; ++axis)
+    property_values(points, names[axis], coordinates[axis]);
+  std::vector<Point> sensors;
+  sensors.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    sensors.emplace_back(coordinates[0][i], coordinates[1][i], coordinates[2][i]);
+  return sensors;
 }
 
 /// Throws Error unless INPUT has a property `name` (--scan-index-property)

@@ -424,6 +424,12 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
   internal::add_facing_votes(normals, sphere.points, {}, sensors, 3., side);
   for (std::size_t i = 0; i < side.size(); ++i)
     EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;
+  // So the scanners' facing votes are not needed, unless a sensor gives no vote.
+  EXPECT_FALSE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, sensors));
+  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, {}));
+  std::vector<Point> on_a_point(sensors);
+  on_a_point[7] = sphere.points[7];
+  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, on_a_point));
 
   // Scanners that see each point from behind (a thin sheet) do not outvote the sensor that took it;
   // a point without a finite sensor position keeps their votes.
@@ -431,6 +437,7 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
   for (std::size_t i = 0; i < against.size(); ++i)
     against[i] = i % 2 ? -2 : 2;
   sensors[0] = Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.);
+  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, sensors));
   side.assign(sphere.points.size(), 0.);
   internal::add_facing_votes(normals, sphere.points, against, sensors, 3., side);
   EXPECT_EQ(side[0], 6.);

@@ -104,7 +104,10 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
 
   // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
   const std::vector<Point>& viewpoints = visibility.viewpoints;
-  const std::size_t views = viewpoints.size() * (visibility.viewpoints_are_scanners ? 2 : 1);
+  // Scanner positions also vote by facing, for the points whose own sensor does not.
+  const bool facing_from_viewpoints =
+    visibility.viewpoints_are_scanners && some_point_lacks_a_sensor_vote(input_normals, points, visibility.sensors);
+  const std::size_t views = viewpoints.size() * (facing_from_viewpoints ? 2 : 1);
   const auto views_done_after = [&](std::size_t before) {
     return [&, before](std::size_t done) {
       return progress.report(contraction_done +
@@ -129,7 +132,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
                                         }))
     return false;
   std::vector<int> facing;
-  if (visibility.viewpoints_are_scanners &&
+  if (facing_from_viewpoints &&
       !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, Defaults::facing_radius_exponent,
                                     views_done_after(viewpoints.size()), facing))
     return false;

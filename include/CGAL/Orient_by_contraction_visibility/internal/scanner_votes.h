@@ -47,6 +47,20 @@ bool facing_votes(const std::vector<Point>& points, const std::vector<Vector>& n
   return views_in_rounds<ConcurrencyTag>(viewpoints.size(), mark, count, views_done);
 }
 
+/// Whether some point gets no facing vote from its own sensor (`sensors`
+/// empty, a position that is not finite, or a normal edge-on to it): only
+/// such points take the given viewpoints' facing votes (add_facing_votes()).
+inline bool some_point_lacks_a_sensor_vote(const std::vector<Vector>& normals, const std::vector<Point>& points,
+                                           const std::vector<Point>& sensors)
+{
+  if (sensors.empty())
+    return !points.empty();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (facing_side(normals[i], points[i], sensors[i]) == 0)
+      return true;
+  return false;
+}
+
 /// Adds `weight` times each point's facing vote to `side`: the vote of its
 /// own sensor (`sensors`, one position per point, may be empty), else that of
 /// the given viewpoints (`facing`, may be empty). The sensor that took a point

@@ -260,12 +260,11 @@ bool orient_orientable_points(const Orientable_input& input, const Settings& set
                                          in_order(unique_normals, solved_in_order), ordered_settings, visibility,
                                          solver_traits, solving_progress, ordered_oriented, ordered_votes))
     return false;
-  const std::vector<Vector> solved_oriented = back_from_order(ordered_oriented, order);
-  const std::vector<int> solved_votes = back_from_order(ordered_votes, order);
+  // Carried from the solved points in their Hilbert order: the search over them then touches less memory.
   std::vector<Vector> unique_oriented;
   std::vector<int> unique_votes;
   if (!carry_orientation<ConcurrencyTag>(
-        normalized, unique_normals, solved, solved_oriented, solved_votes, settings.number_of_neighbors,
+        normalized, unique_normals, solved_in_order, ordered_oriented, ordered_votes, settings.number_of_neighbors,
         [&](double done) { return settings.progress.report(solving_share + (1. - solving_share) * done); },
         unique_oriented, unique_votes))
     return false;

@@ -15,6 +15,7 @@
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SOLVED_SUBSET_H
 
 #include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/spatial_order.h>
 
 #include <CGAL/for_each.h>
 
@@ -64,10 +65,12 @@ inline std::vector<std::size_t> solved_subset(const std::vector<std::array<doubl
 /// which drops a nearby sheet as the method's neighbourhoods do), and takes
 /// the sign of the sum of its normal's dot products with theirs, each weighted
 /// by 1 - D; its vote is the one of the nearest of them by eq. 3 (why 2k and
-/// the weights: doc/tuning.md, "Solved subset"). Points are
-/// processed in chunks, and `chunk_done(share done)` is called on the calling
-/// thread after each; when it returns false, carrying stops and false is
-/// returned.
+/// the weights: doc/tuning.md, "Solved subset"). `solved` may come in any
+/// order; in a spatial order their search touches less memory. Points are
+/// processed in chunks of Hilbert order (each query then finds the tree's
+/// nodes of the previous one in cache), and `chunk_done(share done)` is called
+/// on the calling thread after each; when it returns false, carrying stops and
+/// false is returned.
 template <typename ConcurrencyTag>
 bool carry_orientation(const std::vector<Point>& points, const std::vector<Vector>& normals,
                        const std::vector<std::size_t>& solved, const std::vector<Vector>& solved_oriented,
@@ -79,26 +82,25 @@ bool carry_orientation(const std::vector<Point>& points, const std::vector<Vecto
   typedef Point_index_search::Tree Tree;
 
   const std::size_t n = points.size();
-  if (solved.size() == n)
-  {
-    oriented = solved_oriented;
-    votes = solved_votes;
-    return true;
-  }
   oriented = normals;
   votes.assign(n, 0);
   std::vector<char> is_solved(n, 0);
-  std::vector<Point> solved_points;
-  std::vector<Vector> solved_input;
-  solved_points.reserve(solved.size());
-  solved_input.reserve(solved.size());
   for (std::size_t t = 0; t < solved.size(); ++t)
   {
     is_solved[solved[t]] = 1;
     oriented[solved[t]] = solved_oriented[t];
     votes[solved[t]] = solved_votes[t];
-    solved_points.push_back(points[solved[t]]);
-    solved_input.push_back(normals[solved[t]]);
+  }
+  if (solved.size() == n)
+    return true;
+  std::vector<Point> solved_points;
+  std::vector<Vector> solved_input;
+  solved_points.reserve(solved.size());
+  solved_input.reserve(solved.size());
+  for (std::size_t i : solved)
+  {
+    solved_points.push_back(points[i]);
+    solved_input.push_back(normals[i]);
   }
   // 2k candidates: where the solved points are sparser than two sheets are apart, k nearest
   // would hold too few of the point's own sheet.
@@ -131,13 +133,12 @@ bool carry_orientation(const std::vector<Point>& points, const std::vector<Vecto
       votes[i] = solved_votes[ranked[0].second];
     return true;
   };
+  const std::vector<std::size_t> query_order = hilbert_order<ConcurrencyTag>(points);
   const std::size_t chunk = std::size_t(1) << 17;
   for (std::size_t first = 0; first < n; first += chunk)
   {
     const std::size_t last = (std::min)(n, first + chunk);
-    CGAL::for_each<ConcurrencyTag>(
-      CGAL::make_range(boost::counting_iterator<std::size_t>(first), boost::counting_iterator<std::size_t>(last)),
-      carry);
+    CGAL::for_each<ConcurrencyTag>(CGAL::make_range(query_order.begin() + first, query_order.begin() + last), carry);
     if (chunk_done && !chunk_done(double(last) / double(n)))
       return false;
   }

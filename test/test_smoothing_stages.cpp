@@ -243,6 +243,18 @@ TEST(SolvedSubset, CarriedSignsFollowTheSolvedPointsAcrossNearbySheets)
                                                     nullptr, sequential, sequential_votes);
   EXPECT_EQ(sequential, oriented);
   EXPECT_EQ(sequential_votes, votes);
+
+  // The solved points in another order (the method gives them in Hilbert order) carry the same.
+  const std::vector<std::size_t> reversed(solved.rbegin(), solved.rend());
+  const std::vector<Vector> reversed_oriented(solved_oriented.rbegin(), solved_oriented.rend());
+  const std::vector<int> reversed_votes(solved_votes.rbegin(), solved_votes.rend());
+  std::vector<Vector> from_reversed;
+  std::vector<int> from_reversed_votes;
+  ASSERT_TRUE(internal::carry_orientation<CGAL::Parallel_tag>(points, unoriented, reversed, reversed_oriented,
+                                                              reversed_votes, 10, nullptr, from_reversed,
+                                                              from_reversed_votes));
+  EXPECT_EQ(from_reversed, oriented);
+  EXPECT_EQ(from_reversed_votes, votes);
 }
 
 TEST(SolvedSubset, CancelStopsCarrying)

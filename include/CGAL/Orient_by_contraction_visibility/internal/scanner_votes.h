@@ -48,8 +48,9 @@ bool facing_votes(const std::vector<Point>& points, const std::vector<Vector>& n
 }
 
 /// Whether some point gets no facing vote from its own sensor (`sensors`
-/// empty, a position that is not finite, or a normal edge-on to it): only
-/// such points take the given viewpoints' facing votes (add_facing_votes()).
+/// empty, a position that is not finite or at the point, or a normal edge-on
+/// to it): only such points take the given viewpoints' facing votes
+/// (add_facing_votes()).
 inline bool some_point_lacks_a_sensor_vote(const std::vector<Vector>& normals, const std::vector<Point>& points,
                                            const std::vector<Point>& sensors)
 {

@@ -123,7 +123,11 @@ bool carry_orientation(const std::vector<Point>& points, const std::vector<Vecto
       ranked.emplace_back(
         tangential_distance(points[i], normals[i], solved_points[hit.first], solved_input[hit.first]), hit.first);
     const std::size_t count = (std::min)(keep, ranked.size());
-    std::partial_sort(ranked.begin(), ranked.begin() + count, ranked.end());
+    // Equal distances are ranked by the point's index, so that the order of `solved` does not matter.
+    std::partial_sort(ranked.begin(), ranked.begin() + count, ranked.end(),
+                      [&](const std::pair<double, std::size_t>& a, const std::pair<double, std::size_t>& b) {
+                        return a.first < b.first || (a.first == b.first && solved[a.second] < solved[b.second]);
+                      });
     double agreement = 0.;
     for (std::size_t t = 0; t < count; ++t)
       agreement += (1. - ranked[t].first) * (normals[i] * solved_oriented[ranked[t].second]);

@@ -3,9 +3,9 @@
 // The stages after the visibility votes, each on its own on analytic shapes:
 // confidence smoothing, majority regions, consistency selection, the solved
 // subset of large sets with its signs carried to the rest and the spatial
-// order the solved points are taken in, and the views' samples, whose votes
-// the smoothing weights scale back (test_visibility_stages.cpp has the
-// stages up to the votes).
+// order the solved points are taken in, the views' samples, whose votes
+// the smoothing weights scale back, and the agreement and spanning tree of
+// undecided pieces (test_visibility_stages.cpp has the stages up to the votes).
 
 #include "normalized_points.h"
 #include "shapes.h"
@@ -353,4 +353,52 @@ TEST(ViewSamples, EachViewSeesItsOwnSampleWhateverTheOrder)
   internal::mark_visible_sample(shuffled, shuffled_hash, 0, viewpoint, 0.3, 1., shuffled_view, buffers);
   for (std::size_t k = 0; k < n; ++k)
     ASSERT_EQ(shuffled_view[k], view0[order[k]]) << k;
+}
+
+TEST(UndecidedPieces, AgreementIsCountedPerPiece)
+{
+  const std::vector<Vector> a = {Vector(0, 0, 1), Vector(0, 0, 1), Vector(0, 0, 1), Vector(1, 0, 0)};
+  const std::vector<Vector> b = {Vector(0, 0, 1), Vector(0, 0, -1), Vector(0, 1, 1), Vector(-1, 0, 0)};
+  const std::vector<std::size_t> component = {0, 0, 0, 1};
+  const std::vector<double> agreement = internal::agreement_per_piece(a, b, component, 3);
+  EXPECT_DOUBLE_EQ(agreement[0], 2. / 3.);
+  EXPECT_DOUBLE_EQ(agreement[1], 0.);
+  EXPECT_DOUBLE_EQ(agreement[2], 1.) << "an empty piece agrees";
+}
+
+TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearlyOpposed)
+{
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<Point> points;
+  std::vector<Vector> normals;
+  for (std::size_t i = 0; i < 600; ++i)
+  {
+    points.emplace_back(unit(random), unit(random), 0.);
+    normals.emplace_back(0., 0., i % 3 ? 1. : -1.);
+  }
+  // The piece is the first 500 points; the last 100 are not in it.
+  std::vector<std::size_t> piece(500);
+  std::iota(piece.begin(), piece.end(), std::size_t(0));
+  const auto count_up = [](const std::vector<Vector>& n, std::size_t begin, std::size_t end) {
+    return std::size_t(std::count_if(n.begin() + std::ptrdiff_t(begin), n.begin() + std::ptrdiff_t(end),
+                                     [](const Vector& v) { return v.z() > 0.; }));
+  };
+  // Visibility split half and half: the tree keeps its own sign (its highest point's normal up).
+  std::vector<Vector> oriented(normals);
+  for (std::size_t i = 0; i < 500; ++i)
+    oriented[i] = Vector(0., 0., i % 2 ? 1. : -1.);
+  internal::orient_piece_by_spanning_tree(points, normals, piece, oriented);
+  EXPECT_EQ(count_up(oriented, 0, 500), 500u);
+  EXPECT_EQ(std::vector<Vector>(oriented.begin() + 500, oriented.end()),
+            std::vector<Vector>(normals.begin() + 500, normals.end()));
+  // Visibility down on the whole piece: the tree takes that sign.
+  std::vector<Vector> down(600, Vector(0., 0., -1.));
+  internal::orient_piece_by_spanning_tree(points, normals, piece, down);
+  EXPECT_EQ(count_up(down, 0, 500), 0u);
+  // A piece of no more points than the tree's neighbours keeps the visibility result.
+  std::vector<Vector> small(oriented);
+  internal::orient_piece_by_spanning_tree(points, normals,
+                                          std::vector<std::size_t>(piece.begin(), piece.begin() + 18), small);
+  EXPECT_EQ(small, oriented);
 }

@@ -501,6 +501,24 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
   EXPECT_LT(double(differ), 0.001 * double(half.target.size()));
 }
 
+TEST(DefaultSolver, ScreeningStrongerThanTheGramDiagonalOnATenthOfThePointsIsStrong)
+{
+  const Capped_sphere s = capped_sphere(2000, 15);
+  internal::Default_screened_laplacian_solver solver(internal::combinatorial_laplacian(s.neighborhoods.graph));
+  const std::size_t n = s.normals.size();
+  const internal::Screened_matrix<internal::Sparse_matrix> matrix(
+    internal::combinatorial_laplacian(s.neighborhoods.graph), false);
+  std::vector<double> d(n, 0.);
+  const std::size_t tenth = (n + 9) / 10;
+  for (std::size_t i = 0; i < tenth; ++i)
+    d[i] = matrix.gram_diagonal(i);
+  EXPECT_TRUE(solver.is_strongly_screened(d));
+  d[0] *= 0.999;
+  EXPECT_FALSE(solver.is_strongly_screened(d));
+  EXPECT_FALSE(solver.is_strongly_screened(std::vector<double>(n, 1e-4)));
+  EXPECT_FALSE(solver.is_strongly_screened(std::vector<double>(n, std::nan(""))));
+}
+
 TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
 {
   const Capped_sphere s = capped_sphere(20000, 14);
@@ -512,6 +530,12 @@ TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
   const shapes::Half_confident half = shapes::half_confident(s.sphere);
   std::vector<Vector> smoothed_exactly;
   ASSERT_TRUE(internal::smooth_normals(direct, half.target, half.weights, smoothed_exactly));
+  // The same votes at the second confidence scale pin no point as strongly as its row of L^T L.
+  std::vector<double> weak_weights(half.weights);
+  for (double& w : weak_weights)
+    w *= 0.01;
+  std::vector<Vector> weakly_smoothed_exactly;
+  ASSERT_TRUE(internal::smooth_normals(direct, half.target, weak_weights, weakly_smoothed_exactly));
   std::vector<std::vector<Point> > contracted;
   for (bool in_parallel : {false, true})
   {
@@ -527,11 +551,19 @@ TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
     }
     EXPECT_GT(largest_difference, 0.) << "the first system is solved by conjugate gradients";
     EXPECT_LT(largest_difference, 1e-4 * largest_move) << largest_move;
-    // The systems after it are factorised, as the direct solver does.
+    // The weakly screened systems after it are factorised, as the direct solver does.
     EXPECT_FALSE(solver.is_iterative());
+    std::vector<Vector> weakly_smoothed;
+    ASSERT_TRUE(internal::smooth_normals(solver, half.target, weak_weights, weakly_smoothed));
+    EXPECT_EQ(weakly_smoothed, weakly_smoothed_exactly);
+    // Half the points pinned by their votes: conjugate gradients, the factorisation's signs.
     std::vector<Vector> smoothed;
     ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
-    EXPECT_EQ(smoothed, smoothed_exactly);
+    EXPECT_NE(smoothed, smoothed_exactly) << "a strongly screened system is solved by conjugate gradients";
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < smoothed.size(); ++i)
+      differ += (smoothed[i] * half.target[i] > 0.) != (smoothed_exactly[i] * half.target[i] > 0.);
+    EXPECT_LT(double(differ), 0.001 * double(smoothed.size()));
   }
   EXPECT_EQ(contracted[0], contracted[1]) << "the analysis on a second thread changes nothing";
 }

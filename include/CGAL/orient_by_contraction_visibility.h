@@ -215,8 +215,11 @@ namespace CGAL {
                          edges leave the tangent planes by a mean slope above 0.2 goes to
                          conjugate gradients at once (doc/tuning.md, "Sparse solver"); where the
                          factor is analysed, the contraction is solved by conjugate gradients to
-                         10^-8 meanwhile (doc/tuning.md, "The contraction while the factor is
-                         analysed")}
+                         10^-6 meanwhile (doc/tuning.md, "The contraction while the factor is
+                         analysed"); where it is kept, a system that pins a tenth of the points or
+                         more beyond the diagonal of L^T L (the first confidence scale's) is
+                         solved by conjugate gradients too (doc/tuning.md, "The first confidence
+                         scale by conjugate gradients where the factor is kept")}
      \cgalParamNEnd
      \cgalParamNBegin{callback}
        \cgalParamDescription{called with the progress in [0,1] on the calling thread; when it

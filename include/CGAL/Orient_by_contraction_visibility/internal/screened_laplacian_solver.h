@@ -14,7 +14,9 @@
 // stopped on a loose tolerance serves as well as a factorisation. By default
 // the factorisation is used where its factor stays sparse (clean, surface-like
 // neighbour graphs) and conjugate gradients elsewhere: with noise the graph
-// thickens and the factor fills in (doc/tuning.md, "Sparse solver").
+// thickens and the factor fills in (doc/tuning.md, "Sparse solver"). Systems
+// that pin most points converge fast, and take conjugate gradients even where
+// the factor is kept.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SCREENED_LAPLACIAN_SOLVER_H
@@ -298,6 +300,13 @@ struct Default_sparse_linear_solver
 /// otherwise, so both give the same result (doc/tuning.md, "The contraction
 /// while the factor is analysed"). Every solver shares one matrix: the first
 /// system screens it before the analysis starts, then both only read it.
+///
+/// Where the factor is kept, a strongly screened system (is_strongly_screened(),
+/// the first confidence scale's) is still solved by conjugate gradients: its
+/// pinned points make it well conditioned, and the iterations from the votes
+/// cost less than a numeric factorisation. The factor serves the weakly
+/// screened systems (the second scale's), on which conjugate gradients at
+/// `tolerance` lose accuracy (doc/tuning.md, "Sparse solver").
 class Default_screened_laplacian_solver
 {
   typedef CGAL::Eigen_solver_traits<Sized_simplicial_ldlt> Direct;
@@ -310,6 +319,7 @@ public:
   static constexpr double thick_edge_slope = 0.2;
   static constexpr double tolerance = 1e-4;
   static constexpr double first_system_tolerance = 1e-6;
+  static constexpr double strongly_screened_share = 0.1;
 
   explicit Default_screened_laplacian_solver(const Sparse_matrix& laplacian, double edge_slope = 0.,
                                              bool in_parallel = false)
@@ -327,11 +337,24 @@ public:
   Default_screened_laplacian_solver(const Default_screened_laplacian_solver&) = delete;
   Default_screened_laplacian_solver& operator=(const Default_screened_laplacian_solver&) = delete;
 
-  /// Whether the systems after the first are solved by conjugate gradients.
+  /// Whether every system after the first is solved by conjugate gradients (no factor is kept).
   bool is_iterative()
   {
     wait_for_analysis();
-    return m_iterative != nullptr;
+    return m_direct == nullptr;
+  }
+
+  /// Whether the screening d pins at least `strongly_screened_share` of the
+  /// points as strongly as their own row of L^T L (d_i >= (L^T L)_ii). On 16
+  /// of CGAL's meshes (3,000-50,000 points) the first confidence scale pins
+  /// 19-100 % of them, the second none, or 98-99 % on an open mask.
+  bool is_strongly_screened(const std::vector<double>& d) const
+  {
+    std::size_t pinned = 0;
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (d[i] >= m_matrix->gram_diagonal(i))
+        ++pinned;
+    return double(pinned) >= strongly_screened_share * double(d.size());
   }
 
   bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
@@ -352,7 +375,11 @@ public:
       return solved;
     }
     wait_for_analysis();
-    return m_direct ? m_direct->solve(d, b, x, start) : m_iterative->solve(d, b, x, start);
+    if (m_direct && !is_strongly_screened(d))
+      return m_direct->solve(d, b, x, start);
+    if (!m_iterative)
+      m_iterative = iterative_solver(tolerance, m_in_parallel);
+    return m_iterative->solve(d, b, x, start);
   }
 
   bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)

@@ -422,15 +422,18 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     sensors.push_back(sphere.points[i] + 2. * sphere.true_normals[i]);
   std::vector<double> side(sphere.points.size(), 0.);
-  internal::add_facing_votes(normals, sphere.points, {}, sensors, 3., side);
+  internal::add_facing_votes(internal::sensor_votes(normals, sphere.points, sensors), {}, 3., side);
   for (std::size_t i = 0; i < side.size(); ++i)
     EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;
   // So the scanners' facing votes are not needed, unless a sensor gives no vote.
-  EXPECT_FALSE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, sensors));
-  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, {}));
+  EXPECT_FALSE(internal::some_point_lacks_a_sensor_vote(internal::sensor_votes(normals, sphere.points, sensors)));
+  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(internal::sensor_votes(normals, sphere.points, {})));
+  EXPECT_FALSE(internal::some_point_lacks_a_sensor_vote(internal::sensor_votes({}, {}, {}))) << "no point";
   std::vector<Point> on_a_point(sensors);
   on_a_point[7] = sphere.points[7];
-  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, on_a_point));
+  const std::vector<int> own_on_a_point = internal::sensor_votes(normals, sphere.points, on_a_point);
+  EXPECT_EQ(own_on_a_point[7], 0);
+  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(own_on_a_point));
 
   // Scanners that see each point from behind (a thin sheet) do not outvote the sensor that took it;
   // a point without a finite sensor position keeps their votes.
@@ -438,9 +441,11 @@ TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
   for (std::size_t i = 0; i < against.size(); ++i)
     against[i] = i % 2 ? -2 : 2;
   sensors[0] = Point(std::numeric_limits<double>::quiet_NaN(), 0., 0.);
-  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(normals, sphere.points, sensors));
+  const std::vector<int> own = internal::sensor_votes(normals, sphere.points, sensors);
+  EXPECT_EQ(own[0], 0);
+  EXPECT_TRUE(internal::some_point_lacks_a_sensor_vote(own));
   side.assign(sphere.points.size(), 0.);
-  internal::add_facing_votes(normals, sphere.points, against, sensors, 3., side);
+  internal::add_facing_votes(own, against, 3., side);
   EXPECT_EQ(side[0], 6.);
   for (std::size_t i = 1; i < side.size(); ++i)
     EXPECT_EQ(side[i], i % 2 ? 3. : -3.) << i;

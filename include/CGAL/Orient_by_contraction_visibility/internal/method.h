@@ -105,8 +105,9 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // Visibility votes from every viewpoint (Section 3.2), then N_vv (Section 3.3).
   const std::vector<Point>& viewpoints = visibility.viewpoints;
   // Scanner positions also vote by facing, for the points whose own sensor does not.
+  const std::vector<int> sensor_side = sensor_votes(input_normals, points, visibility.sensors);
   const bool facing_from_viewpoints =
-    visibility.viewpoints_are_scanners && some_point_lacks_a_sensor_vote(input_normals, points, visibility.sensors);
+    visibility.viewpoints_are_scanners && some_point_lacks_a_sensor_vote(sensor_side);
   const std::size_t views = viewpoints.size() * (facing_from_viewpoints ? 2 : 1);
   const auto views_done_after = [&](std::size_t before) {
     return [&, before](std::size_t done) {
@@ -143,7 +144,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // piece): added to the paper's votes, or replacing them on an open piece, and a result against it
   // counts as a disagreement (consistency_selection.h).
   std::vector<double> facing_side_of_point(points.size(), 0.);
-  add_facing_votes(input_normals, points, facing, visibility.sensors, 1., facing_side_of_point);
+  add_facing_votes(sensor_side, facing, 1., facing_side_of_point);
   if (!open.empty())
     sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
   const auto with_facing = [&](const std::vector<int>& contraction_votes) {

@@ -19,6 +19,7 @@
 
 #include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -47,34 +48,36 @@ bool facing_votes(const std::vector<Point>& points, const std::vector<Vector>& n
   return views_in_rounds<ConcurrencyTag>(viewpoints.size(), mark, count, views_done);
 }
 
-/// Whether some point gets no facing vote from its own sensor (`sensors`
-/// empty, a position that is not finite or at the point, or a normal edge-on
-/// to it): only such points take the given viewpoints' facing votes
-/// (add_facing_votes()).
-inline bool some_point_lacks_a_sensor_vote(const std::vector<Vector>& normals, const std::vector<Point>& points,
-                                           const std::vector<Point>& sensors)
+/// Each point's facing vote from its own sensor (`sensors`, one position per
+/// point, may be empty): the side of its normal facing the sensor, or 0 where
+/// there is none (no sensors, a position that is not finite or at the point,
+/// a normal edge-on to it). The sensor that took a point saw its front, while
+/// another scanner may see a thin sheet from behind.
+inline std::vector<int> sensor_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
+                                     const std::vector<Point>& sensors)
 {
-  if (sensors.empty())
-    return !points.empty();
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (facing_side(normals[i], points[i], sensors[i]) == 0)
-      return true;
-  return false;
+  std::vector<int> own(points.size(), 0);
+  for (std::size_t i = 0; i < sensors.size(); ++i)
+    own[i] = facing_side(normals[i], points[i], sensors[i]);
+  return own;
+}
+
+/// Whether some point has no vote of its own sensor (sensor_votes()): only
+/// such points take the given viewpoints' facing votes (add_facing_votes()).
+inline bool some_point_lacks_a_sensor_vote(const std::vector<int>& own)
+{
+  return std::find(own.begin(), own.end(), 0) != own.end();
 }
 
 /// Adds `weight` times each point's facing vote to `side`: the vote of its
-/// own sensor (`sensors`, one position per point, may be empty), else that of
-/// the given viewpoints (`facing`, may be empty). The sensor that took a point
-/// saw its front, while another scanner may see a thin sheet from behind; a
-/// non-finite sensor position gives no vote.
-inline void add_facing_votes(const std::vector<Vector>& normals, const std::vector<Point>& points,
-                             const std::vector<int>& facing, const std::vector<Point>& sensors, double weight,
+/// own sensor (`own`, sensor_votes()), else that of the given viewpoints
+/// (`facing`, may be empty).
+inline void add_facing_votes(const std::vector<int>& own, const std::vector<int>& facing, double weight,
                              std::vector<double>& side)
 {
   for (std::size_t i = 0; i < side.size(); ++i)
   {
-    const int own = sensors.empty() ? 0 : facing_side(normals[i], points[i], sensors[i]);
-    const int vote = own != 0 ? own : (facing.empty() ? 0 : facing[i]);
+    const int vote = own[i] != 0 ? own[i] : (facing.empty() ? 0 : facing[i]);
     side[i] += weight * double(vote);
   }
 }

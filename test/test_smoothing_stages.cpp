@@ -1,16 +1,15 @@
 // Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The stages after the visibility votes, each on its own on analytic shapes:
-// confidence smoothing, majority regions, consistency selection, the solved
-// subset of large sets with its signs carried to the rest and the spatial
-// order the solved points are taken in, the views' samples, whose votes
-// the smoothing weights scale back, and the agreement and spanning tree of
-// undecided pieces (test_visibility_stages.cpp has the stages up to the votes).
+// confidence smoothing, majority regions, consistency selection and the
+// confidence scales it leaves unsolved, the solved subset of large sets with
+// its signs carried to the rest and the spatial order the solved points are
+// taken in, the views' samples, whose votes the smoothing weights scale back,
+// and the agreement and spanning tree of undecided pieces
+// (test_visibility_stages.cpp has the stages up to the votes).
 
+#include "flipped_sphere.h"
 #include "normalized_points.h"
-#include "shapes.h"
-
-#include <CGAL/orient_by_contraction_visibility.h>
 
 #include <gtest/gtest.h>
 
@@ -24,9 +23,13 @@
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
 using internal::Point;
 using internal::Vector;
+using test_support::capped_sphere;
 using test_support::coordinates_of;
+using test_support::Direct_traits;
+using test_support::Flipped_sphere;
 using test_support::normalized;
-typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Solver_traits;
+using test_support::outward;
+using test_support::sphere_with_flipped_part;
 
 TEST(Smoothing, FlipKeepsTheSignOnAZeroDotProduct)
 {
@@ -43,8 +46,8 @@ TEST(Smoothing, FillsZeroConfidencePointsFromTheirNeighbours)
   const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 7);
   const internal::Neighborhoods nb =
     internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
-                                                            Solver_traits());
+  internal::Screened_laplacian_solver<Direct_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Direct_traits());
   const shapes::Half_confident half = shapes::half_confident(sphere);
   std::vector<Vector> smoothed;
   ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
@@ -65,39 +68,25 @@ TEST(Smoothing, ComponentsWithoutVotesAreConstrained)
   EXPECT_EQ(internal::visibility_weights(votes, component, 2), (std::vector<double>{0., 9., 1., 1.}));
 }
 
-/// A sphere with its neighbour graph, its normals flipped where `flipped(point)`, and its majority.
-struct Flipped_part
+/// The majority of a sphere's flipped normals.
+std::vector<char> majority_of(const Flipped_sphere& s)
 {
-  shapes::Sample sphere;
-  internal::Neighborhoods nb;
-  std::vector<Vector> normals;
-  std::vector<char> majority;
-};
-
-template <typename Flipped>
-Flipped_part sphere_with_flipped_part(std::size_t n, unsigned seed, const Flipped& flipped)
-{
-  Flipped_part s;
-  s.sphere = shapes::sphere(n, Point(0, 0, 0), 0.8, seed);
-  s.nb = internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
-  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
-    s.normals.push_back(flipped(s.sphere.points[i]) ? -s.sphere.true_normals[i] : s.sphere.true_normals[i]);
-  s.majority = internal::majority_points(s.nb.graph, s.normals, std::vector<std::size_t>(n, 0), 1);
-  return s;
+  return internal::majority_points(s.neighborhoods.graph, s.normals, std::vector<std::size_t>(s.normals.size(), 0),
+                                   1);
 }
 
 TEST(MajorityRegions, AFlippedCapIsTheMinority)
 {
-  const Flipped_part s = sphere_with_flipped_part(4000, 8, [](const Point& p) { return p.z() > 0.6; });
+  const Flipped_sphere s = capped_sphere(4000, 8);
   const shapes::Sample& sphere = s.sphere;
-  const internal::Neighborhoods& nb = s.nb;
+  const internal::Neighborhoods& nb = s.neighborhoods;
   const std::vector<Vector>& normals = s.normals;
-  const std::vector<char>& majority = s.majority;
+  const std::vector<char> majority = majority_of(s);
   for (std::size_t i = 0; i < sphere.points.size(); ++i)
     EXPECT_EQ(majority[i], sphere.points[i].z() > 0.6 ? 0 : 1) << i;
   // The second smoothing then corrects the cap, keeping the majority as it is.
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
-                                                            Solver_traits());
+  internal::Screened_laplacian_solver<Direct_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Direct_traits());
   std::vector<Vector> smoothed;
   ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, smoothed));
   const std::vector<Vector> corrected = internal::flip(normals, smoothed);
@@ -114,12 +103,12 @@ TEST(MajorityRegions, AFlippedCapIsTheMinority)
 TEST(MajorityRegions, TheFixedMajorityIsTheLimitOfLargeConfidences)
 {
   // Eq. 5 with the confidence growing on the majority tends to the solve with the majority fixed.
-  const Flipped_part s = sphere_with_flipped_part(3000, 12, [](const Point& p) { return p.x() > 0.5; });
-  const internal::Neighborhoods& nb = s.nb;
+  const Flipped_sphere s = sphere_with_flipped_part(3000, 12, [](const Point& p) { return p.x() > 0.5; });
+  const internal::Neighborhoods& nb = s.neighborhoods;
   const std::vector<Vector>& normals = s.normals;
-  const std::vector<char>& majority = s.majority;
-  internal::Screened_laplacian_solver<Solver_traits> solver(internal::combinatorial_laplacian(nb.graph),
-                                                            Solver_traits());
+  const std::vector<char> majority = majority_of(s);
+  internal::Screened_laplacian_solver<Direct_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Direct_traits());
   std::vector<Vector> fixed;
   ASSERT_TRUE(internal::smooth_from_majority(solver, normals, majority, fixed));
   double previous_gap = std::numeric_limits<double>::infinity();
@@ -159,17 +148,13 @@ TEST(ConsistencySelection, APointAgainstItsFacingVoteIsADisagreement)
 
 TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)
 {
-  const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 0.8, 9);
-  const internal::Neighborhoods nb =
-    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sphere.points, sphere.true_normals, 10);
-  const auto edges = internal::reliable_edges(nb.graph, sphere.points, sphere.true_normals);
+  const Flipped_sphere capped = capped_sphere(4000, 9);
+  const shapes::Sample& sphere = capped.sphere;
+  const auto edges = internal::reliable_edges(capped.neighborhoods.graph, sphere.points, sphere.true_normals);
   EXPECT_GT(edges.size(), sphere.points.size());
   const std::vector<std::size_t> component(sphere.points.size(), 0);
   EXPECT_EQ(internal::disagreements(edges, sphere.true_normals, component, 1), std::vector<std::size_t>{0});
-  std::vector<Vector> capped;
-  for (std::size_t i = 0; i < sphere.points.size(); ++i)
-    capped.push_back(sphere.points[i].z() > 0.6 ? -sphere.true_normals[i] : sphere.true_normals[i]);
-  EXPECT_GT(internal::disagreements(edges, capped, component, 1).front(), 20u);
+  EXPECT_GT(internal::disagreements(edges, capped.normals, component, 1).front(), 20u);
   // An edge across two parallel sheets is not reliable: its orientations need not agree.
   internal::Neighbor_graph pair;
   pair.row_begin = {0, 1, 2};
@@ -177,6 +162,60 @@ TEST(ConsistencySelection, CountsDisagreementsOnReliableEdgesOnly)
   const std::vector<Point> across = {Point(0, 0, 0), Point(0, 0, 0.01)};
   const std::vector<Vector> up = {Vector(0, 0, 1), Vector(0, 0, 1)};
   EXPECT_TRUE(internal::reliable_edges(pair, across, up).empty());
+}
+
+/// A solver that counts its solves.
+template <typename Solver>
+struct Counting_solver
+{
+  Solver& solver;
+  std::size_t solves = 0;
+  bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
+             const Eigen::MatrixX3d* start)
+  {
+    ++solves;
+    return solver.solve(d, b, x, start);
+  }
+  bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
+  {
+    ++solves;
+    return solver.solve_with_fixed(fixed, b, x);
+  }
+};
+
+TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
+{
+  // Votes that orient a sphere outward everywhere: the first scale leaves no
+  // disagreement on reliable edges, so the second is not solved.
+  const Flipped_sphere s = capped_sphere(3000, 16);
+  const std::vector<Point>& points = s.sphere.points;
+  std::vector<Point> contracted;
+  for (const Point& p : points)
+    contracted.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
+  std::size_t number_of_components = 0;
+  const std::vector<std::size_t> component = internal::label_components(
+    s.neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
+  const auto must_agree = internal::reliable_edges(s.neighborhoods.graph, points, s.normals);
+  internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(s.neighborhoods.graph),
+                                                            Direct_traits());
+  const auto smooth = [&](const std::vector<int>& votes, const std::vector<double>& scales, std::size_t& solves) {
+    Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
+    std::vector<Vector> oriented;
+    std::size_t scales_done = 0;
+    const std::vector<double> no_facing_votes;
+    const internal::Smoothing_domain domain{
+      s.neighborhoods.graph, component, number_of_components, must_agree, s.normals, no_facing_votes};
+    EXPECT_TRUE(internal::smooth_votes(
+      counting, domain, internal::side_votes(s.normals, points, contracted, votes), 1., scales,
+      [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
+    EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
+    solves = counting.solves;
+    return oriented;
+  };
+  std::size_t solves = 0;
+  const std::vector<Vector> consistent = smooth(std::vector<int>(points.size(), 3), {1., 0.01}, solves);
+  EXPECT_EQ(outward(consistent, s.sphere), points.size());
+  EXPECT_EQ(solves, 2u) << "each scale solves twice: the second was solved";
 }
 
 TEST(SolvedSubset, AllPointsUpToTheLimitThenAboutTheLimitWhateverTheOrder)
@@ -222,14 +261,14 @@ TEST(SolvedSubset, CarriedSignsFollowTheSolvedPointsAcrossNearbySheets)
                                                               solved_votes, 10, nullptr, oriented, votes));
   // On the two large faces (the four sides, 0.03 high, hold almost no solved point: no neighbour
   // there has a normal to agree with).
-  std::size_t on_sheets = 0, outward = 0;
+  std::size_t on_sheets = 0, outward_on_sheets = 0;
   for (std::size_t i = 0; i < points.size(); ++i)
     if (s.true_normals[i].z() != 0.)
     {
       ++on_sheets;
-      outward += oriented[i] * s.true_normals[i] > 0.;
+      outward_on_sheets += oriented[i] * s.true_normals[i] > 0.;
     }
-  EXPECT_GT(double(outward), 0.995 * double(on_sheets));
+  EXPECT_GT(double(outward_on_sheets), 0.995 * double(on_sheets));
   for (std::size_t t = 0; t < solved.size(); ++t)
     ASSERT_EQ(votes[solved[t]], solved_votes[t]);
   std::size_t nonzero = 0;

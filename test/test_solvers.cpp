@@ -1,18 +1,16 @@
+// Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The sparse solvers of the screened systems (screened_laplacian_solver.h),
-// the matrices they are assembled from (laplacian.h, screened_matrix.h) and
-// their preconditioner (incomplete_cholesky.h), and the smoothing's skipped
-// scales, each on its own on analytic shapes.
+// The sparse solvers of the screened systems (screened_laplacian_solver.h)
+// and the matrices they are assembled from (laplacian.h, screened_matrix.h),
+// each on its own on analytic shapes (test_incomplete_cholesky.cpp has their
+// preconditioner).
 
-#include "shapes.h"
-
-#include <CGAL/orient_by_contraction_visibility.h>
+#include "flipped_sphere.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <random>
 #include <type_traits>
 #include <vector>
@@ -20,10 +18,14 @@
 namespace internal = CGAL::Orient_by_contraction_visibility::internal;
 using internal::Point;
 using internal::Vector;
+using test_support::capped_sphere;
+using test_support::Direct_traits;
+using test_support::Flipped_sphere;
+using test_support::outward;
+using test_support::sides_differing;
 
 namespace {
 
-typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Direct_traits;
 typedef CGAL::Eigen_solver_traits<Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                                                            Eigen::IncompleteCholesky<double> > >
   Iterative_traits;
@@ -37,29 +39,10 @@ Iterative_traits iterative(double tolerance, int maximum_iterations = -1)
   return traits;
 }
 
-/// A sphere with its neighbour graph and normals flipped on a cap (z > 0.6).
-struct Capped_sphere
-{
-  shapes::Sample sphere;
-  internal::Neighborhoods neighborhoods;
-  std::vector<Vector> normals;
-};
-
-Capped_sphere capped_sphere(std::size_t n, unsigned seed)
-{
-  Capped_sphere s;
-  s.sphere = shapes::sphere(n, Point(0, 0, 0), 0.8, seed);
-  s.neighborhoods =
-    internal::tangential_neighborhoods<CGAL::Sequential_tag>(s.sphere.points, s.sphere.true_normals, 10);
-  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
-    s.normals.push_back(s.sphere.points[i].z() > 0.6 ? -s.sphere.true_normals[i] : s.sphere.true_normals[i]);
-  return s;
-}
-
 /// The majority step's system on the capped sphere: the cap unweighted, the
 /// rest pinned with the largest weight the viewcube's votes give (14^2).
 template <typename Solver>
-std::vector<Vector> corrected_cap(Solver& solver, const Capped_sphere& s)
+std::vector<Vector> corrected_cap(Solver& solver, const Flipped_sphere& s)
 {
   std::vector<double> weights;
   for (const Point& p : s.sphere.points)
@@ -68,33 +51,6 @@ std::vector<Vector> corrected_cap(Solver& solver, const Capped_sphere& s)
   EXPECT_TRUE(internal::smooth_normals(solver, s.normals, weights, smoothed));
   return internal::flip(s.normals, smoothed);
 }
-
-std::size_t outward(const std::vector<Vector>& normals, const shapes::Sample& sample)
-{
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < normals.size(); ++i)
-    count += normals[i] * sample.true_normals[i] > 0.;
-  return count;
-}
-
-/// A solver that counts its solves.
-template <typename Solver>
-struct Counting_solver
-{
-  Solver& solver;
-  std::size_t solves = 0;
-  bool solve(const std::vector<double>& d, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x,
-             const Eigen::MatrixX3d* start)
-  {
-    ++solves;
-    return solver.solve(d, b, x, start);
-  }
-  bool solve_with_fixed(const std::vector<char>& fixed, const Eigen::MatrixX3d& b, Eigen::MatrixX3d& x)
-  {
-    ++solves;
-    return solver.solve_with_fixed(fixed, b, x);
-  }
-};
 
 /// The same compressed arrays, entry for entry.
 void expect_bit_for_bit(const internal::Sparse_matrix& assembled, const internal::Sparse_matrix& expected)
@@ -117,7 +73,7 @@ void expect_bit_for_bit(const internal::Sparse_matrix& assembled, const internal
 
 TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
 {
-  Capped_sphere s = capped_sphere(5000, 21);
+  Flipped_sphere s = capped_sphere(5000, 21);
   internal::Neighbor_graph graph = s.neighborhoods.graph;
   graph.row_begin.push_back(graph.row_begin.back()); // an isolated point: an empty column of L
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(graph);
@@ -173,7 +129,7 @@ TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)
   // Started from the target, a residual relative to the weighted right-hand
   // side would be below any tolerance at once and leave the cap flipped: the
   // solver iterates on the correction instead.
-  const Capped_sphere s = capped_sphere(4000, 8);
+  const Flipped_sphere s = capped_sphere(4000, 8);
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
   internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
   internal::Screened_laplacian_solver<Iterative_traits> conjugate_gradients(laplacian, iterative(1e-4));
@@ -185,7 +141,7 @@ TEST(ScreenedSolver, ConjugateGradientsCorrectAFlippedCapUnderTheLargestWeights)
 
 TEST(ScreenedSolver, AFixedMajorityCorrectsTheCapAlikeWithBothSolvers)
 {
-  const Capped_sphere s = capped_sphere(4000, 11);
+  const Flipped_sphere s = capped_sphere(4000, 11);
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
   internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
   internal::Screened_laplacian_solver<Iterative_traits> conjugate_gradients(laplacian, iterative(1e-8));
@@ -217,7 +173,7 @@ TEST(ScreenedSolver, AFixedMajorityCorrectsTheCapAlikeWithBothSolvers)
 
 TEST(ScreenedSolver, ColumnsInParallelGiveTheSerialSolveExactly)
 {
-  const Capped_sphere s = capped_sphere(4000, 12);
+  const Flipped_sphere s = capped_sphere(4000, 12);
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
   internal::Screened_laplacian_solver<Iterative_traits> serial(laplacian, iterative(1e-4));
   internal::Screened_laplacian_solver<Iterative_traits> parallel(laplacian, iterative(1e-4), true);
@@ -268,7 +224,7 @@ TEST(ScreenedSolver, ColumnsIteratedTogetherGiveEigensConjugateGradientsExactly)
 {
   // The screened system of a flipped cap: its three columns converge after
   // different numbers of iterations; a zero column needs none.
-  const Capped_sphere s = capped_sphere(4000, 13);
+  const Flipped_sphere s = capped_sphere(4000, 13);
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
   internal::Sparse_matrix matrix = laplacian.transpose() * laplacian;
   Eigen::MatrixX3d b = internal::to_rows(s.normals);
@@ -287,7 +243,7 @@ TEST(ScreenedSolver, ColumnsIteratedTogetherGiveEigensConjugateGradientsExactly)
 
 TEST(ScreenedSolver, ConjugateGradientsContractLikeTheFactorisation)
 {
-  const Capped_sphere s = capped_sphere(4000, 9);
+  const Flipped_sphere s = capped_sphere(4000, 9);
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
   internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
   internal::Screened_laplacian_solver<Iterative_traits> conjugate_gradients(laplacian, iterative(1e-4));
@@ -307,7 +263,7 @@ TEST(ScreenedSolver, ConjugateGradientsContractLikeTheFactorisation)
 
 TEST(ScreenedSolver, AnIterativeResultStoppedByItsLimitIsKept)
 {
-  const Capped_sphere s = capped_sphere(2000, 10);
+  const Flipped_sphere s = capped_sphere(2000, 10);
   internal::Screened_laplacian_solver<Iterative_traits> one_iteration(
     internal::combinatorial_laplacian(s.neighborhoods.graph), iterative(1e-12, 1));
   std::vector<Vector> smoothed;
@@ -318,154 +274,9 @@ TEST(ScreenedSolver, AnIterativeResultStoppedByItsLimitIsKept)
     EXPECT_TRUE(std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()));
 }
 
-namespace {
-
-typedef Eigen::SparseMatrix<double> Sparse;
-
-Sparse symmetric_matrix(int n, const std::vector<Eigen::Triplet<double> >& lower)
-{
-  std::vector<Eigen::Triplet<double> > both(lower);
-  for (const Eigen::Triplet<double>& t : lower)
-    if (t.row() != t.col())
-      both.emplace_back(t.col(), t.row(), t.value());
-  Sparse matrix(n, n);
-  matrix.setFromTriplets(both.begin(), both.end());
-  return matrix;
-}
-
-/// L^T L + D of the capped sphere's graph, D = 1 off the cap and 0.01 on it.
-Sparse screened_system(const Capped_sphere& s)
-{
-  const Sparse laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
-  Sparse matrix = Sparse(laplacian.transpose() * laplacian);
-  for (std::size_t i = 0; i < s.sphere.points.size(); ++i)
-    matrix.coeffRef(Eigen::Index(i), Eigen::Index(i)) += s.sphere.points[i].z() > 0.6 ? 0.01 : 1.;
-  matrix.makeCompressed();
-  return matrix;
-}
-
-template <typename Preconditioner>
-Eigen::Index iterations_to(const Sparse& matrix, const Eigen::VectorXd& b, double tolerance, Eigen::VectorXd& x)
-{
-  Eigen::ConjugateGradient<Sparse, Eigen::Lower | Eigen::Upper, Preconditioner> solver(matrix);
-  solver.setTolerance(tolerance);
-  x = solver.solve(b);
-  EXPECT_EQ(solver.info(), Eigen::Success);
-  return solver.iterations();
-}
-
-} // namespace
-
-TEST(IncompleteCholesky, IsTheCholeskyFactorWhereTheFactorHasNoFill)
-{
-  // A band matrix, three entries below the diagonal, diagonally dominant: its
-  // Cholesky factor has the pattern of its lower triangle, and each column
-  // updates three later ones.
-  std::mt19937 random(21);
-  std::uniform_real_distribution<double> off(-1., 1.);
-  std::vector<Eigen::Triplet<double> > lower;
-  const int n = 300;
-  for (int i = 0; i < n; ++i)
-  {
-    lower.emplace_back(i, i, 7. + off(random));
-    for (int below = 1; below <= 3 && i + below < n; ++below)
-      lower.emplace_back(i + below, i, off(random));
-  }
-  const Sparse matrix = symmetric_matrix(n, lower);
-  internal::Zero_fill_incomplete_cholesky factor;
-  factor.compute(matrix);
-  ASSERT_EQ(factor.info(), Eigen::Success);
-  EXPECT_EQ(factor.shift(), 0.);
-  Eigen::VectorXd b(n);
-  for (int i = 0; i < n; ++i)
-    b(i) = off(random);
-  const Eigen::VectorXd exact = Eigen::SimplicialLLT<Sparse>(matrix).solve(b);
-  EXPECT_LT((factor.solve(b) - exact).norm(), 1e-12 * exact.norm());
-}
-
-TEST(IncompleteCholesky, PreconditionsTheScreenedSystemsOfASurface)
-{
-  const Capped_sphere s = capped_sphere(4000, 22);
-  const Sparse matrix = screened_system(s);
-  const Eigen::VectorXd b = internal::to_rows(s.normals).col(2);
-  const Eigen::VectorXd exact = Eigen::SimplicialLDLT<Sparse>(matrix).solve(b);
-  Eigen::VectorXd by_ours, by_eigen;
-  const Eigen::Index ours = iterations_to<internal::Zero_fill_incomplete_cholesky>(matrix, b, 1e-10, by_ours);
-  const Eigen::Index eigen = iterations_to<Eigen::IncompleteCholesky<double> >(matrix, b, 1e-10, by_eigen);
-  EXPECT_LT((by_ours - exact).norm(), 1e-8 * exact.norm());
-  // About as many iterations as with Eigen's factor, which keeps as many entries.
-  EXPECT_LT(ours, eigen + eigen / 5) << ours << " iterations against Eigen's " << eigen;
-}
-
-TEST(IncompleteCholesky, AFactorAfterBreakdownsIsTheFactorOfItsShift)
-{
-  // A screened system breaks down at shifts 0, 0.001, ... before one works;
-  // only the columns a breakdown wrote are scaled again before the next
-  // attempt. The same matrix factorised again starts from the shift that
-  // worked, without a breakdown: the same factor, bit for bit.
-  const Capped_sphere s = capped_sphere(4000, 22);
-  const Sparse matrix = screened_system(s);
-  const Eigen::VectorXd b = internal::to_rows(s.normals).col(2);
-  internal::Zero_fill_incomplete_cholesky factor;
-  factor.compute(matrix);
-  ASSERT_EQ(factor.info(), Eigen::Success);
-  ASSERT_GT(factor.shift(), 0.) << "no breakdown: the test needs one";
-  const Eigen::VectorXd after_breakdowns = factor.solve(b);
-  const double shift = factor.shift();
-  factor.compute(matrix);
-  ASSERT_EQ(factor.shift(), shift);
-  const Eigen::VectorXd at_once = factor.solve(b);
-  for (Eigen::Index i = 0; i < b.size(); ++i)
-    ASSERT_EQ(after_breakdowns(i), at_once(i)) << i;
-}
-
-TEST(IncompleteCholesky, ABreakdownRaisesTheShiftWhichTheNextMatrixStartsFrom)
-{
-  // Kershaw's matrix (with 1.6 for his 2 in the corners, still positive
-  // definite: pivots 3, 1.67, 0.6, 0.6): its zero-fill factor meets a
-  // negative pivot; scaled to a unit diagonal it needs a shift of 0.128, the
-  // first of 0.001, 0.002, ... that works (0.064 does not).
-  const Sparse kershaw = symmetric_matrix(
-    4, {{0, 0, 3.}, {1, 0, -2.}, {3, 0, 1.6}, {1, 1, 3.}, {2, 1, -2.}, {2, 2, 3.}, {3, 2, -2.}, {3, 3, 3.}});
-  internal::Zero_fill_incomplete_cholesky factor;
-  factor.compute(kershaw);
-  ASSERT_EQ(factor.info(), Eigen::Success);
-  EXPECT_DOUBLE_EQ(factor.shift(), 0.128);
-  // The tridiagonal part alone needs no shift, but starts from the one that worked.
-  factor.compute(
-    symmetric_matrix(4, {{0, 0, 3.}, {1, 0, -1.}, {1, 1, 3.}, {2, 1, -1.}, {2, 2, 3.}, {3, 2, -1.}, {3, 3, 3.}}));
-  ASSERT_EQ(factor.info(), Eigen::Success);
-  EXPECT_DOUBLE_EQ(factor.shift(), 0.128);
-  // Still a preconditioner: conjugate gradients solve Kershaw's system.
-  Eigen::VectorXd x;
-  iterations_to<internal::Zero_fill_incomplete_cholesky>(kershaw, Eigen::VectorXd::Ones(4), 1e-12, x);
-  EXPECT_LT((kershaw * x - Eigen::VectorXd::Ones(4)).norm(), 1e-10);
-}
-
-TEST(IncompleteCholesky, ReportsAMatrixItCannotFactorise)
-{
-  internal::Zero_fill_incomplete_cholesky factor;
-  // A diagonal entry not positive, one not stored, a value not finite.
-  factor.compute(symmetric_matrix(2, {{0, 0, 1.}, {1, 0, 0.5}, {1, 1, -1.}}));
-  EXPECT_EQ(factor.info(), Eigen::NumericalIssue);
-  factor.compute(symmetric_matrix(2, {{0, 0, 1.}, {1, 0, 0.5}}));
-  EXPECT_EQ(factor.info(), Eigen::NumericalIssue);
-  factor.compute(symmetric_matrix(2, {{0, 0, 1.}, {1, 0, std::nan("")}, {1, 1, 1.}}));
-  EXPECT_EQ(factor.info(), Eigen::NumericalIssue);
-  EXPECT_EQ(factor.shift(), 0.) << "a failure does not leave its shift to the next matrix";
-  // The screened solver then reports the failure instead of a result.
-  const Capped_sphere s = capped_sphere(500, 23);
-  internal::Default_screened_laplacian_solver solver(internal::combinatorial_laplacian(s.neighborhoods.graph), 1.);
-  ASSERT_TRUE(solver.is_iterative());
-  std::vector<double> weights(s.normals.size(), 1.);
-  weights[7] = std::nan("");
-  std::vector<Vector> smoothed;
-  EXPECT_FALSE(internal::smooth_normals(solver, s.normals, weights, smoothed));
-}
-
 TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
 {
-  const Capped_sphere surface = capped_sphere(20000, 11);
+  const Flipped_sphere surface = capped_sphere(20000, 11);
   EXPECT_FALSE(
     internal::Default_screened_laplacian_solver(internal::combinatorial_laplacian(surface.neighborhoods.graph))
       .is_iterative());
@@ -495,15 +306,12 @@ TEST(DefaultSolver, FactorisesASurfaceAndIteratesOnAThickCloud)
   std::vector<Vector> by_default, by_factorisation;
   ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, by_default));
   ASSERT_TRUE(internal::smooth_normals(direct, half.target, half.weights, by_factorisation));
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < half.target.size(); ++i)
-    differ += (by_default[i] * half.target[i] > 0.) != (by_factorisation[i] * half.target[i] > 0.);
-  EXPECT_LT(double(differ), 0.001 * double(half.target.size()));
+  EXPECT_LT(double(sides_differing(by_default, by_factorisation, half.target)), 0.001 * double(half.target.size()));
 }
 
 TEST(DefaultSolver, ScreeningStrongerThanTheGramDiagonalOnATenthOfThePointsIsStrong)
 {
-  const Capped_sphere s = capped_sphere(2000, 15);
+  const Flipped_sphere s = capped_sphere(2000, 15);
   internal::Default_screened_laplacian_solver solver(internal::combinatorial_laplacian(s.neighborhoods.graph));
   const std::size_t n = s.normals.size();
   const internal::Screened_matrix<internal::Sparse_matrix> matrix(
@@ -521,7 +329,7 @@ TEST(DefaultSolver, ScreeningStrongerThanTheGramDiagonalOnATenthOfThePointsIsStr
 
 TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
 {
-  const Capped_sphere s = capped_sphere(20000, 14);
+  const Flipped_sphere s = capped_sphere(20000, 14);
   const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
   const double w_l = 1. / (5. * s.neighborhoods.mean_extent);
   internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
@@ -560,45 +368,7 @@ TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
     std::vector<Vector> smoothed;
     ASSERT_TRUE(internal::smooth_normals(solver, half.target, half.weights, smoothed));
     EXPECT_NE(smoothed, smoothed_exactly) << "a strongly screened system is solved by conjugate gradients";
-    std::size_t differ = 0;
-    for (std::size_t i = 0; i < smoothed.size(); ++i)
-      differ += (smoothed[i] * half.target[i] > 0.) != (smoothed_exactly[i] * half.target[i] > 0.);
-    EXPECT_LT(double(differ), 0.001 * double(smoothed.size()));
+    EXPECT_LT(double(sides_differing(smoothed, smoothed_exactly, half.target)), 0.001 * double(smoothed.size()));
   }
   EXPECT_EQ(contracted[0], contracted[1]) << "the analysis on a second thread changes nothing";
-}
-
-TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
-{
-  // Votes that orient a sphere outward everywhere: the first scale leaves no
-  // disagreement on reliable edges, so the second is not solved.
-  const Capped_sphere s = capped_sphere(3000, 16);
-  const std::vector<Point>& points = s.sphere.points;
-  std::vector<Point> contracted;
-  for (const Point& p : points)
-    contracted.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
-  std::size_t number_of_components = 0;
-  const std::vector<std::size_t> component = internal::label_components(
-    s.neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
-  const auto must_agree = internal::reliable_edges(s.neighborhoods.graph, points, s.normals);
-  internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(s.neighborhoods.graph),
-                                                            Direct_traits());
-  const auto smooth = [&](const std::vector<int>& votes, const std::vector<double>& scales, std::size_t& solves) {
-    Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
-    std::vector<Vector> oriented;
-    std::size_t scales_done = 0;
-    const std::vector<double> no_facing_votes;
-    const internal::Smoothing_domain domain{
-      s.neighborhoods.graph, component, number_of_components, must_agree, s.normals, no_facing_votes};
-    EXPECT_TRUE(internal::smooth_votes(
-      counting, domain, internal::side_votes(s.normals, points, contracted, votes), 1., scales,
-      [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
-    EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
-    solves = counting.solves;
-    return oriented;
-  };
-  std::size_t solves = 0;
-  const std::vector<Vector> consistent = smooth(std::vector<int>(points.size(), 3), {1., 0.01}, solves);
-  EXPECT_EQ(outward(consistent, s.sphere), points.size());
-  EXPECT_EQ(solves, 2u) << "each scale solves twice: the second was solved";
 }

@@ -67,6 +67,15 @@ TEST(EndToEnd, ThinPlateKeepsItsTwoSheetsApart)
   EXPECT_GE(outward_after_orientation(plate, 10), 0.97);
 }
 
+TEST(EndToEnd, ASparseThinPlateKeepsItsTwoSheetsApart)
+{
+  // Two sheets 1 % of the size apart, closer than the sampling step (about
+  // 0.05): the graph links them and neither sheet is a decisive majority
+  // (test_smoothing_stages.cpp). It came out 52 % outward, one sheet turned.
+  const shapes::Sample plate = shapes::plate(3000, 0.02, 9);
+  EXPECT_GE(outward_after_orientation(plate), 0.97);
+}
+
 TEST(EndToEnd, ANoisyOpenSheetThatTheViewpointsDoNotDecideIsPropagated)
 {
   // Noise larger than the sampling step: each point's votes follow the noise

@@ -135,14 +135,14 @@ TEST(ConsistencySelection, APointAgainstItsFacingVoteIsADisagreement)
   const std::vector<double> facing = {2., -0.5, 0., 0.};
   const std::vector<std::size_t> component = {0, 0, 1, 1};
   std::vector<std::size_t> count(2, 0);
-  internal::add_facing_contradictions(facing, input, input, component, count);
+  internal::add_side_contradictions(facing, input, input, component, count);
   EXPECT_EQ(count, (std::vector<std::size_t>{1, 0})) << "point 1 keeps the side its vote is against";
   const std::vector<Vector> flipped = {-input[0], -input[1], -input[2], -input[3]};
   count.assign(2, 0);
-  internal::add_facing_contradictions(facing, input, flipped, component, count);
+  internal::add_side_contradictions(facing, input, flipped, component, count);
   EXPECT_EQ(count, (std::vector<std::size_t>{1, 0})) << "point 0 is turned against its vote";
   count.assign(2, 7);
-  internal::add_facing_contradictions(std::vector<double>(), input, flipped, component, count);
+  internal::add_side_contradictions(std::vector<double>(), input, flipped, component, count);
   EXPECT_EQ(count, (std::vector<std::size_t>{7, 7})) << "no facing votes, nothing added";
 }
 
@@ -216,6 +216,48 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
   const std::vector<Vector> consistent = smooth(std::vector<int>(points.size(), 3), {1., 0.01}, solves);
   EXPECT_EQ(outward(consistent, s.sphere), points.size());
   EXPECT_EQ(solves, 2u) << "each scale solves twice: the second was solved";
+}
+
+TEST(SmoothVotes, AThinPlateWhoseSheetsTheGraphLinksKeepsItsVotes)
+{
+  // Two sheets 0.02 apart, sampled 0.05 apart: most points have neighbours
+  // on the other sheet. Votes right everywhere: the first smoothing keeps
+  // them, and each sheet is an orientation region of about half the points,
+  // a majority that does not decide; the majority step would turn the other
+  // sheet over, agreeing with every reliable edge that crosses the sheets.
+  const shapes::Sample plate = shapes::plate(3000, 0.02, 40);
+  const std::vector<Point>& points = plate.points;
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(points, plate.true_normals, 10);
+  std::vector<Vector> input(plate.true_normals);
+  std::vector<double> votes;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    if (i % 2)
+      input[i] = -input[i];
+    votes.push_back(i % 2 ? -3. : 3.);
+  }
+  std::size_t number_of_components = 0;
+  const std::vector<std::size_t> component = internal::label_components(
+    nb.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
+  ASSERT_EQ(number_of_components, 1u);
+  const std::vector<char> majority = internal::majority_points(nb.graph, plate.true_normals, component, 1);
+  EXPECT_EQ(internal::decisive_majorities(majority, component, 1), std::vector<char>{0});
+  const auto must_agree = internal::reliable_edges(nb.graph, points, input);
+  const std::vector<double> no_facing_votes;
+  const internal::Smoothing_domain domain{nb.graph, component, 1, must_agree, input, no_facing_votes};
+  internal::Screened_laplacian_solver<Direct_traits> solver(internal::combinatorial_laplacian(nb.graph),
+                                                            Direct_traits());
+  std::vector<Vector> oriented;
+  ASSERT_TRUE(internal::smooth_votes(
+    solver, domain, votes, 1., {1., 0.01}, [](std::size_t) { return true; }, nullptr, oriented));
+  EXPECT_GT(double(outward(oriented, plate)), 0.99 * double(points.size()));
+  // A majority of four fifths (a flipped cap) decides.
+  const Flipped_sphere capped = capped_sphere(3000, 41);
+  const std::vector<std::size_t> one(3000, 0);
+  EXPECT_EQ(internal::decisive_majorities(
+              internal::majority_points(capped.neighborhoods.graph, capped.normals, one, 1), one, 1),
+            std::vector<char>{1});
 }
 
 TEST(SolvedSubset, AllPointsUpToTheLimitThenAboutTheLimitWhateverTheOrder)

@@ -42,7 +42,9 @@ namespace CGAL {
    seen together from each viewpoint by the hidden point removal operator,
    which votes a confidence c_i per point; the normals are flipped by the
    votes and the contraction vectors, then smoothed twice with the Laplacian,
-   weighted by c_i^2 and by the majority orientation of each connected piece.
+   weighted by c_i^2 and by the majority orientation of each connected piece
+   (where no orientation holds most of a piece, as on a thin part whose two
+   sheets the neighbour graph links, the first smoothing's result may stay).
    Given `viewpoints` (scanner positions) or a `viewpoint_map`, the points also
    vote for the side of their normal that faces their scanners. Without them,
    a piece that the viewcube sees from both sides (an open sheet: a one-sided

@@ -72,15 +72,16 @@ inline std::vector<std::size_t> disagreements(const std::vector<std::pair<std::s
 }
 
 /// Adds to `count` the points of each component whose orientation in
-/// `oriented` contradicts their facing vote: `facing[i]` > 0 for the side of
-/// the input normal, < 0 for the other side, 0 where no facing vote was
-/// cast; `facing` may be empty.
-inline void add_facing_contradictions(const std::vector<double>& facing, const std::vector<Vector>& input_normals,
-                                      const std::vector<Vector>& oriented, const std::vector<std::size_t>& component,
-                                      std::vector<std::size_t>& count)
+/// `oriented` contradicts the side a vote gives them (facing votes, or the
+/// side votes of visibility_voting.h): `side[i]` > 0 for the side of the
+/// input normal, < 0 for the other side, 0 where no vote was cast; `side`
+/// may be empty.
+inline void add_side_contradictions(const std::vector<double>& side, const std::vector<Vector>& input_normals,
+                                    const std::vector<Vector>& oriented, const std::vector<std::size_t>& component,
+                                    std::vector<std::size_t>& count)
 {
-  for (std::size_t i = 0; i < facing.size(); ++i)
-    if (facing[i] != 0. && (oriented[i] * input_normals[i] < 0.) == (facing[i] > 0.))
+  for (std::size_t i = 0; i < side.size(); ++i)
+    if (side[i] != 0. && (oriented[i] * input_normals[i] < 0.) == (side[i] > 0.))
       ++count[component[i]];
 }
 

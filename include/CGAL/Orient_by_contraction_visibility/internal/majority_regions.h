@@ -9,7 +9,11 @@
 // other point gets 0. Each component thus has its own majority and its own
 // constraint, so eq. 5 is never singular. The maximum confidence squared
 // outweighs the Laplacian by orders of magnitude, so the majority is solved
-// as fixed (confidence_smoothing.h).
+// as fixed (confidence_smoothing.h). A majority is decisive when it holds
+// most of its component's points; where the graph links the two sheets of a
+// thin part, the sheets are two regions of about half each, and the majority
+// step would turn one of them (smoothing_per_scale.h keeps the votes' result
+// there).
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_MAJORITY_REGIONS_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_MAJORITY_REGIONS_H
@@ -53,6 +57,27 @@ inline std::vector<char> majority_points(const Neighbor_graph& graph, const std:
   for (std::size_t i = 0; i < region.size(); ++i)
     majority[i] = region[i] == largest_region[component[i]];
   return majority;
+}
+
+/// The share of its component's points that a majority must hold to decide
+/// the component (doc/tuning.md, "A majority that does not decide").
+constexpr double decisive_majority_share = 0.6;
+
+/// Per component, whether its majority (majority_points()) is decisive.
+inline std::vector<char> decisive_majorities(const std::vector<char>& majority,
+                                             const std::vector<std::size_t>& component,
+                                             std::size_t number_of_components)
+{
+  std::vector<std::size_t> points(number_of_components, 0), in_majority(number_of_components, 0);
+  for (std::size_t i = 0; i < majority.size(); ++i)
+  {
+    ++points[component[i]];
+    in_majority[component[i]] += majority[i] != 0;
+  }
+  std::vector<char> decisive(number_of_components);
+  for (std::size_t c = 0; c < number_of_components; ++c)
+    decisive[c] = double(in_majority[c]) >= decisive_majority_share * double(points[c]);
+  return decisive;
 }
 
 } // namespace internal

@@ -3,8 +3,9 @@
 //
 // Steps 6-7 of the method for each scale of the confidence weights: the
 // visibility-confidence-weighted smoothing (eq. 4), the majority-determined
-// smoothing (eq. 5) and N_out = Flip(N_in, N_sm); each piece keeps its most
-// consistent result (consistency_selection.h).
+// smoothing (eq. 5) and N_out = Flip(N_in, N_sm), or the first smoothing's
+// result where no majority decides (majority_regions.h); each piece keeps its
+// most consistent result (consistency_selection.h).
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SMOOTHING_PER_SCALE_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_SMOOTHING_PER_SCALE_H
@@ -26,7 +27,7 @@ namespace internal {
 
 /// What every smoothing of a set of votes shares: the neighbour graph, its
 /// connected pieces, the edges whose normals must agree, the input normals,
-/// and the side the facing votes give each point (add_facing_contradictions()).
+/// and the side the facing votes give each point (add_side_contradictions()).
 struct Smoothing_domain
 {
   const Neighbor_graph& graph;
@@ -36,6 +37,39 @@ struct Smoothing_domain
   const std::vector<Vector>& input_normals;
   const std::vector<double>& facing;
 };
+
+/// Where a component has no decisive majority (majority_regions.h), the
+/// majority step's `candidate` there is replaced by the first smoothing's
+/// `consistent` when that contradicts fewer constraints: the reliable edges,
+/// the facing votes and the side votes `votes`. On a thin part whose sheets
+/// the graph links, the majority step turns one sheet against its votes
+/// while its reliable edges, which cross the sheets, all agree. `count`, the
+/// candidate's disagreements (reliable edges and facing votes), follows.
+inline void keep_votes_where_no_majority_decides(const Smoothing_domain& domain, const std::vector<double>& votes,
+                                                 const std::vector<char>& majority,
+                                                 const std::vector<Vector>& consistent,
+                                                 std::vector<Vector>& candidate, std::vector<std::size_t>& count)
+{
+  const std::vector<char> decisive = decisive_majorities(majority, domain.component, domain.number_of_components);
+  if (std::all_of(decisive.begin(), decisive.end(), [](char d) { return d != 0; }))
+    return;
+  std::vector<std::size_t> without_majority_step =
+    disagreements(domain.must_agree, consistent, domain.component, domain.number_of_components);
+  add_side_contradictions(domain.facing, domain.input_normals, consistent, domain.component, without_majority_step);
+  std::vector<std::size_t> contradicted(without_majority_step), contradicted_by_candidate(count);
+  add_side_contradictions(votes, domain.input_normals, consistent, domain.component, contradicted);
+  add_side_contradictions(votes, domain.input_normals, candidate, domain.component, contradicted_by_candidate);
+  std::vector<char> keep(domain.number_of_components);
+  for (std::size_t c = 0; c < domain.number_of_components; ++c)
+  {
+    keep[c] = !decisive[c] && contradicted[c] < contradicted_by_candidate[c];
+    if (keep[c])
+      count[c] = without_majority_step[c];
+  }
+  for (std::size_t i = 0; i < candidate.size(); ++i)
+    if (keep[domain.component[i]])
+      candidate[i] = consistent[i];
+}
 
 /// Steps 6-7 from the side votes (visibility_voting.h), each standing for
 /// `vote_scale` views (the inverse of the share of the points each view saw),
@@ -80,14 +114,14 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
     const std::vector<Vector> consistent = flip(input_normals, smoothed);
     if (s == 0 && first_smoothing)
       first_smoothing(consistent);
+    const std::vector<char> majority = majority_points(domain.graph, consistent, component, number_of_components);
     std::vector<Vector> majority_smoothed;
-    if (!smooth_from_majority(solver, consistent,
-                              majority_points(domain.graph, consistent, component, number_of_components),
-                              majority_smoothed))
+    if (!smooth_from_majority(solver, consistent, majority, majority_smoothed))
       majority_smoothed = consistent;
-    const std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
+    std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
     std::vector<std::size_t> count = disagreements(domain.must_agree, candidate, component, number_of_components);
-    add_facing_contradictions(domain.facing, input_normals, candidate, component, count);
+    add_side_contradictions(domain.facing, input_normals, candidate, component, count);
+    keep_votes_where_no_majority_decides(domain, votes, majority, consistent, candidate, count);
     for (std::size_t i = 0; i < input_normals.size(); ++i)
       if (count[component[i]] < fewest_disagreements[component[i]])
         oriented[i] = candidate[i];

@@ -254,10 +254,9 @@ TEST(SmoothVotes, AThinPlateWhoseSheetsTheGraphLinksKeepsItsVotes)
   EXPECT_GT(double(outward(oriented, plate)), 0.99 * double(points.size()));
   // A majority of four fifths (a flipped cap) decides.
   const Flipped_sphere capped = capped_sphere(3000, 41);
-  const std::vector<std::size_t> one(3000, 0);
-  EXPECT_EQ(internal::decisive_majorities(
-              internal::majority_points(capped.neighborhoods.graph, capped.normals, one, 1), one, 1),
-            std::vector<char>{1});
+  EXPECT_EQ(
+    internal::decisive_majorities(majority_of(capped), std::vector<std::size_t>(capped.normals.size(), 0), 1),
+    std::vector<char>{1});
 }
 
 TEST(SolvedSubset, AllPointsUpToTheLimitThenAboutTheLimitWhateverTheOrder)

@@ -36,6 +36,15 @@ struct Smoothing_domain
   const std::vector<std::pair<std::size_t, std::size_t> >& must_agree;
   const std::vector<Vector>& input_normals;
   const std::vector<double>& facing;
+
+  /// Per component, the reliable edges whose normals disagree and the points
+  /// oriented against their facing vote in `oriented`.
+  std::vector<std::size_t> disagreements_and_facing_contradictions(const std::vector<Vector>& oriented) const
+  {
+    std::vector<std::size_t> count = disagreements(must_agree, oriented, component, number_of_components);
+    add_side_contradictions(facing, input_normals, oriented, component, count);
+    return count;
+  }
 };
 
 /// Where a component has no decisive majority (majority_regions.h), the
@@ -53,9 +62,7 @@ inline void keep_votes_where_no_majority_decides(const Smoothing_domain& domain,
   const std::vector<char> decisive = decisive_majorities(majority, domain.component, domain.number_of_components);
   if (std::all_of(decisive.begin(), decisive.end(), [](char d) { return d != 0; }))
     return;
-  std::vector<std::size_t> without_majority_step =
-    disagreements(domain.must_agree, consistent, domain.component, domain.number_of_components);
-  add_side_contradictions(domain.facing, domain.input_normals, consistent, domain.component, without_majority_step);
+  const std::vector<std::size_t> without_majority_step = domain.disagreements_and_facing_contradictions(consistent);
   std::vector<std::size_t> contradicted(without_majority_step), contradicted_by_candidate(count);
   add_side_contradictions(votes, domain.input_normals, consistent, domain.component, contradicted);
   add_side_contradictions(votes, domain.input_normals, candidate, domain.component, contradicted_by_candidate);
@@ -119,8 +126,7 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
     if (!smooth_from_majority(solver, consistent, majority, majority_smoothed))
       majority_smoothed = consistent;
     std::vector<Vector> candidate = flip(input_normals, majority_smoothed);
-    std::vector<std::size_t> count = disagreements(domain.must_agree, candidate, component, number_of_components);
-    add_side_contradictions(domain.facing, input_normals, candidate, component, count);
+    std::vector<std::size_t> count = domain.disagreements_and_facing_contradictions(candidate);
     keep_votes_where_no_majority_decides(domain, votes, majority, consistent, candidate, count);
     for (std::size_t i = 0; i < input_normals.size(); ++i)
       if (count[component[i]] < fewest_disagreements[component[i]])

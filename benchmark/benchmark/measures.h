@@ -14,6 +14,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -168,7 +169,23 @@ struct Accuracy_row
   double input_outward = 0.;        // outward share of the unoriented normals given to every method
   std::vector<Orientation> results; // one per Context::methods
   Orientation before;               // before_method; not ok (not run) but on PCA rows
+  std::vector<double> time_ratios;  // ours s / MST s of each timing pair, the scored runs' first
 };
+
+// Cases of at least this many points time MST and ours in this many pairs (MST, ours, MST, ours, ...),
+// the scored runs the first: the median of the pairs' ratios follows the machine's state less than
+// one pair (MST's time alone moves 5-25 % between runs here).
+const std::size_t paired_timing_from = 10000, timing_pairs = 3;
+
+// The median of a row's time ratios, or a negative value without any.
+inline double median_time_ratio(const Accuracy_row& row)
+{
+  std::vector<double> r = row.time_ratios;
+  if (r.empty())
+    return -1.;
+  std::sort(r.begin(), r.end());
+  return r.size() % 2 ? r[r.size() / 2] : 0.5 * (r[r.size() / 2 - 1] + r[r.size() / 2]);
+}
 
 // One Poisson row: distances of the reconstructions from the true normals and from each method's.
 struct Poisson_row

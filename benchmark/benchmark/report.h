@@ -183,7 +183,9 @@ inline bool results_page(const Templates& templates, const Results& results, con
                  {"BEFORE_LABEL", before_method.label},
                  {"BEFORE_TITLE", before_method.title},
                  {"BELOW_MST", below_mst(rows)},
-                 {"SLOWER_THAN_MST", slower_than_mst(rows, 10000)},
+                 {"SLOWER_THAN_MST", slower_than_mst(rows, paired_timing_from)},
+                 {"TIMING_PAIRS", std::to_string(timing_pairs)},
+                 {"PAIRED_FROM", std::to_string(paired_timing_from)},
                  {"ALL_SOLVED_LABEL", all_solved_method.label},
                  {"ALL_SOLVED_UP_TO", std::to_string(all_solved_up_to)},
                  {"PICTURES_SECTION", pictures}});

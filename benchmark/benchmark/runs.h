@@ -31,6 +31,27 @@ struct Accuracy_results
   bool pictures_ok = true; // false if a picture failed
 };
 
+// The time ratio of the row's scored MST and ours, then, from paired_timing_from points, of
+// timing_pairs - 1 more pairs run for their time alone.
+inline void add_time_ratios(Context& context, const gt::Sample& sample, const std::vector<Vector_3>& normals,
+                            Accuracy_row& row)
+{
+  const Method &mst = context.methods[mst_index], &ours = context.methods[ours_index];
+  const auto add = [&](const Orientation& m, const Orientation& o) {
+    if (m.ok && o.ok && m.seconds > 0.)
+      row.time_ratios.push_back(o.seconds / m.seconds);
+    return m.ok && o.ok;
+  };
+  if (!add(row.results[mst_index], row.results[ours_index]) || row.n < paired_timing_from)
+    return;
+  for (std::size_t pair = 1; pair < timing_pairs; ++pair)
+  {
+    const Orientation m = orient(context.exchange, mst, sample, normals, mst.accuracy_timeout);
+    if (!add(m, orient(context.exchange, ours, sample, normals, ours.accuracy_timeout)))
+      return;
+  }
+}
+
 // Scores every method on every case with every estimator of lists. With the first estimator,
 // reconstructs the cases named in lists.poisson_cases and, unless output_dir is empty, renders
 // those named in lists.picture_cases into it.
@@ -55,6 +76,7 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
       row.input_outward = gt::outward_share(normals, c.sample.true_normals);
       for (const Method& m : methods)
         row.results.push_back(orient(context.exchange, m, c.sample, normals, m.accuracy_timeout));
+      add_time_ratios(context, c.sample, normals, row);
       if (estimator == "PCA")
         row.before = orient(context.exchange, before_method, c.sample, normals, before_method.accuracy_timeout);
       else
@@ -67,6 +89,9 @@ inline Accuracy_results run_accuracy(Context& context, const std::vector<Case>& 
         std::cerr << (m == 0 ? " " : ", ") << methods[m].label << " " << percent(o, o.outward) << " % in "
                   << seconds(o) << " s";
       }
+      if (!row.time_ratios.empty())
+        std::cerr << ", ours / MST " << time_ratio(row) << " (" << row.time_ratios.size()
+                  << (row.time_ratios.size() == 1 ? " pair)" : " pairs)");
       if (row.before.ok)
         std::cerr << ", " << before_method.label << " " << percent(row.before, row.before.outward) << " % in "
                   << seconds(row.before) << " s";

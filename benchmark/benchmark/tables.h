@@ -52,10 +52,11 @@ inline std::string unoriented_note(const Orientation& o)
   return o.ok && o.unoriented > 0 ? " (" + std::to_string(o.unoriented) + " unoriented)" : "";
 }
 
-// Our time over MST's in the same row, or "-".
-inline std::string time_ratio(const Orientation& ours, const Orientation& mst)
+// Our time over MST's in the same row (the median over its timing pairs), or "-".
+inline std::string time_ratio(const Accuracy_row& row)
 {
-  return ours.ok && mst.ok && mst.seconds > 0. ? fixed(ours.seconds / mst.seconds, 2) : "-";
+  const double ratio = median_time_ratio(row);
+  return ratio >= 0. ? fixed(ratio, 2) : "-";
 }
 
 // Column headers: for each method, its label before each of the given headers.
@@ -111,8 +112,7 @@ inline std::string accuracy_table(const std::vector<Method>& methods, const std:
       for (const Orientation& o : r.results)
         t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
           << seconds(o) << " | " << megabytes(o) << " |";
-      t << " " << time_ratio(r.results[ours_index], r.results[mst_index]) << " | "
-        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | "
+      t << " " << time_ratio(r) << " | " << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | "
         << (r.before.ok ? seconds(r.before) : "-") << " |\n";
     }
   }
@@ -127,8 +127,7 @@ inline std::string accuracy_table(const std::vector<Method>& methods, const std:
       for (const Orientation& o : r.results)
         t << " " << percent(o, o.outward) << unoriented_note(o) << " | " << percent(o, o.consistent) << " | "
           << seconds(o) << " |";
-      t << " " << time_ratio(r.results[ours_index], r.results[mst_index]) << " | "
-        << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | "
+      t << " " << time_ratio(r) << " | " << (r.before.ok ? percent(r.before, r.before.outward) : "-") << " | "
         << (r.before.ok ? seconds(r.before) : "-") << " |\n";
     }
   }
@@ -181,12 +180,12 @@ inline std::string summary_table(const std::vector<Method>& methods, const std::
             ++before_count;
             before_sum += r.before.ok ? r.before.outward : 0.;
           }
-          const Orientation &ours = r.results[ours_index], &mst = r.results[mst_index];
-          if (ours.ok && mst.ok && mst.seconds > 0.)
+          const double ratio = median_time_ratio(r);
+          if (ratio >= 0.)
           {
             ++ratio_count;
-            ratio_sum += ours.seconds / mst.seconds;
-            worst_ratio = std::max(worst_ratio, ours.seconds / mst.seconds);
+            ratio_sum += ratio;
+            worst_ratio = std::max(worst_ratio, ratio);
           }
         }
       if (count == 0)
@@ -228,11 +227,11 @@ inline std::string slower_than_mst(const std::vector<Accuracy_row>& rows, std::s
     if (r.n < min_points || !mst.ok)
       continue;
     ++cases;
-    if (!ours.ok || ours.seconds > mst.seconds)
+    if (!ours.ok || median_time_ratio(r) > 1.)
     {
       ++slower;
       t << "- " << r.model << " " << r.defect << " " << r.estimator << ": " << seconds(ours) << " s, MST "
-        << seconds(mst) << " s (" << time_ratio(ours, mst) << "x)\n";
+        << seconds(mst) << " s (" << time_ratio(r) << "x)\n";
     }
   }
   return std::to_string(slower) + " of " + std::to_string(cases) + " cases:\n\n" + t.str();

@@ -173,8 +173,8 @@ struct Accuracy_row
 };
 
 // Cases of at least this many points time MST and ours in this many pairs (MST, ours, MST, ours, ...),
-// the scored runs the first: the median of the pairs' ratios follows the machine's state less than
-// one pair (MST's time alone moves 5-25 % between runs here).
+// the scored runs the first. In the full run of 2026-12-23 a single pair was 5 % off the median of
+// three on an average case and 79 % on the worst; drift between whole runs is not removed.
 const std::size_t paired_timing_from = 10000, timing_pairs = 3;
 
 // The median of a row's time ratios, or a negative value without any.

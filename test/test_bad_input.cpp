@@ -166,6 +166,32 @@ TEST(BadInput, CollinearPoints)
   expect_one_common_unit_normal(oriented); // one line, one side
 }
 
+TEST(BadInput, TheEndsOfTheNormalsOrientDegenerateSetsAlike)
+{
+  // A positive normal_offset skips the contraction: identical, collinear and tiny sets still get one side.
+  const auto ends = CGAL::parameters::normal_offset(0.25);
+  for (std::size_t n : {1, 2, 5, 50})
+  {
+    std::vector<Point_3> points(n, Point_3(1, 2, 3));
+    std::vector<Vector_3> normals(n, Vector_3(0, 0, 1));
+    for (std::size_t i = 0; i < n; i += 3)
+      normals[i] = Vector_3(0, 0, -1);
+    std::size_t unoriented = 1;
+    expect_one_common_unit_normal(orienters::contraction_visibility(points, normals, &unoriented, ends));
+    EXPECT_EQ(unoriented, 0u) << n;
+  }
+  std::vector<Point_3> line;
+  std::vector<Vector_3> normals;
+  for (int i = 0; i < 200; ++i)
+  {
+    line.emplace_back(i, 2 * i, 0);
+    normals.emplace_back(0, 0, i % 2 ? 1 : -1);
+  }
+  std::size_t unoriented = 1;
+  expect_one_common_unit_normal(orienters::contraction_visibility(line, normals, &unoriented, ends));
+  EXPECT_EQ(unoriented, 0u);
+}
+
 TEST(BadInput, FarFromTheOriginGivesTheSameOrientation)
 {
   const shapes::Sample s = shapes::sphere(5000, Point_3(0, 0, 0), 1., 4);
@@ -199,6 +225,8 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().attraction_weight(0.)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().contraction_weight(-1.)), std::invalid_argument);
+  for (double offset : {not_a_number, infinity, -0.25})
+    EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().normal_offset(offset)), std::invalid_argument);
   for (double gamma : {not_a_number, 0., -1.})
     EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(gamma)),
                  std::invalid_argument);

@@ -60,6 +60,28 @@ TEST(EndToEnd, OpenHemisphereIsConsistent)
   EXPECT_GE(ground_truth::consistent_share(oriented, half.true_normals), 0.995);
 }
 
+TEST(EndToEnd, TheEndsOfTheNormalsOrientTheSameShapes)
+{
+  // A positive normal_offset: no contraction, the views compare the two ends of each normal.
+  const auto ends = CGAL::parameters::normal_offset(0.25);
+  const struct
+  {
+    shapes::Sample sample;
+    unsigned int pca_neighbors;
+    double at_least;
+  } cases[] = {{shapes::sphere(20000, Point_3(1, 2, 3), 2., 1), 18, 0.999},
+               {shapes::torus(20000, Point_3(0, 0, 0), 1., 0.3, 2), 18, 0.995},
+               {shapes::plate(30000, 0.04, 6), 10, 0.97}};
+  for (const auto& c : cases)
+  {
+    std::size_t unoriented = 1;
+    const std::vector<Vector_3> oriented = orienters::contraction_visibility(
+      c.sample.points, ground_truth::pca_normals(c.sample.points, c.pca_neighbors), &unoriented, ends);
+    EXPECT_EQ(unoriented, 0u);
+    EXPECT_GE(ground_truth::outward_share(oriented, c.sample.true_normals), c.at_least);
+  }
+}
+
 TEST(EndToEnd, ThinPlateKeepsItsTwoSheetsApart)
 {
   // Two sheets 2 % of the size apart, about four sampling steps.
@@ -442,31 +464,49 @@ TEST(StageObserver, SeesEveryStageInOrderAndTheOutputIsTheResult)
 {
   const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 12);
   const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  std::vector<std::string> stages;
-  std::vector<Vector_3> observed_output;
-  std::size_t contracted_moved = 0;
-  std::vector<Point_3> observed_input;
-  const std::vector<Vector_3> oriented = orienters::contraction_visibility(
-    s.points, normals, nullptr,
-    CGAL::parameters::stage_observer(CGAL::Orient_by_contraction_visibility::internal::Stage_observer(
-      [&](const char* stage, const std::vector<Point_3>& where, const std::vector<Vector_3>& n) {
-        stages.push_back(stage);
-        EXPECT_EQ(where.size(), s.points.size());
-        EXPECT_EQ(n.size(), s.points.size());
-        if (stages.back() == "input")
-          observed_input = where;
-        if (stages.back() == "contracted")
-          for (std::size_t i = 0; i < where.size() && i < observed_input.size(); ++i)
-            contracted_moved += where[i] != observed_input[i];
-        if (stages.back() == "output")
-          observed_output = n;
-      })));
-  EXPECT_EQ(stages,
-            (std::vector<std::string>{"input", "contracted", "voted", "first smoothing", "solved", "output"}));
-  EXPECT_GT(contracted_moved, s.points.size() / 2) << "the contracted points are reported, not the input";
-  ASSERT_EQ(observed_output.size(), oriented.size());
-  for (std::size_t i = 0; i < oriented.size(); ++i)
-    EXPECT_GT(observed_output[i] * oriented[i], 0.);
+  // The inner images that the views compare with the input: the contracted points by default, which the
+  // contraction moves off the normals' lines, or with a positive normal_offset the inner ends of the normals.
+  for (const double offset : {CGAL::Orient_by_contraction_visibility::Defaults::normal_offset, 0.25})
+  {
+    std::vector<std::string> stages;
+    std::vector<Vector_3> observed_output, observed_normals;
+    std::size_t moved = 0, along_the_normal = 0;
+    std::vector<Point_3> observed_input;
+    const std::vector<Vector_3> oriented = orienters::contraction_visibility(
+      s.points, normals, nullptr,
+      CGAL::parameters::normal_offset(offset).stage_observer(
+        CGAL::Orient_by_contraction_visibility::internal::Stage_observer(
+          [&](const char* stage, const std::vector<Point_3>& where, const std::vector<Vector_3>& n) {
+            stages.push_back(stage);
+            EXPECT_EQ(where.size(), s.points.size());
+            EXPECT_EQ(n.size(), s.points.size());
+            if (stages.back() == "input")
+            {
+              observed_input = where;
+              observed_normals = n;
+            }
+            if (stages.back() == "contracted")
+              for (std::size_t i = 0; i < where.size() && i < observed_input.size(); ++i)
+              {
+                const Vector_3 step = where[i] - observed_input[i];
+                moved += step != CGAL::NULL_VECTOR;
+                along_the_normal += CGAL::cross_product(step, observed_normals[i]).squared_length() <=
+                                    1e-12 * step.squared_length() * observed_normals[i].squared_length();
+              }
+            if (stages.back() == "output")
+              observed_output = n;
+          })));
+    EXPECT_EQ(stages,
+              (std::vector<std::string>{"input", "contracted", "voted", "first smoothing", "solved", "output"}));
+    EXPECT_EQ(moved, s.points.size()) << "the inner images are reported, not the input";
+    if (offset > 0.)
+      EXPECT_EQ(along_the_normal, s.points.size()) << "the inner ends of the normals";
+    else
+      EXPECT_LT(along_the_normal, s.points.size() / 2) << "the contracted points";
+    ASSERT_EQ(observed_output.size(), oriented.size());
+    for (std::size_t i = 0; i < oriented.size(); ++i)
+      EXPECT_GT(observed_output[i] * oriented[i], 0.);
+  }
 }
 
 TEST(StageObserver, StagesUpToSolvedSeeTheSubsetAndOutputSeesEveryPoint)

@@ -264,3 +264,17 @@ TEST_F(Properties, RerunsAndBothConcurrencyTagsGiveBitIdenticalOutput)
   EXPECT_EQ(parallel, orienters::contraction_visibility<CGAL::Parallel_tag>(input.sample.points, input.unoriented));
 #endif
 }
+
+TEST_F(Properties, WithTheEndsOfTheNormalsBothConcurrencyTagsAndAPermutationGiveTheSameOutput)
+{
+  // Without a contraction the factor's analysis runs beside the views: on a second thread or not, the same signs.
+  const Random_input input = random_input(random);
+  const auto ends = CGAL::parameters::normal_offset(0.25);
+  const std::vector<Vector_3> sequential =
+    orienters::contraction_visibility<CGAL::Sequential_tag>(input.sample.points, input.unoriented, nullptr, ends);
+#ifdef CGAL_LINKED_WITH_TBB
+  EXPECT_EQ(sequential, orienters::contraction_visibility<CGAL::Parallel_tag>(input.sample.points, input.unoriented,
+                                                                              nullptr, ends));
+#endif
+  expect_permutation_invariance(input, random, ends);
+}

@@ -372,3 +372,29 @@ TEST(DefaultSolver, ContractsLikeTheFactorisationWhileItsPatternIsAnalysed)
   }
   EXPECT_EQ(contracted[0], contracted[1]) << "the analysis on a second thread changes nothing";
 }
+
+TEST(DefaultSolver, WithoutAContractionTheFirstSmoothingIsSolvedAsTheLaterOnes)
+{
+  const Flipped_sphere s = capped_sphere(20000, 16);
+  const internal::Sparse_matrix laplacian = internal::combinatorial_laplacian(s.neighborhoods.graph);
+  internal::Screened_laplacian_solver<Direct_traits> direct(laplacian, Direct_traits());
+  const shapes::Half_confident half = shapes::half_confident(s.sphere);
+  std::vector<double> weak_weights(half.weights);
+  for (double& w : weak_weights)
+    w *= 0.01;
+  std::vector<Vector> weakly_smoothed_exactly;
+  ASSERT_TRUE(internal::smooth_normals(direct, half.target, weak_weights, weakly_smoothed_exactly));
+  for (bool in_parallel : {false, true})
+  {
+    internal::Default_screened_laplacian_solver solver(laplacian, 0., in_parallel);
+    solver.start_without_contraction();
+    // The first system is weakly screened: factorised at once, not left to conjugate gradients at 1e-6.
+    std::vector<Vector> weakly_smoothed;
+    ASSERT_TRUE(internal::smooth_normals(solver, half.target, weak_weights, weakly_smoothed));
+    EXPECT_EQ(weakly_smoothed, weakly_smoothed_exactly);
+    EXPECT_FALSE(solver.is_iterative());
+    solver.start_without_contraction(); // a second call changes nothing
+    ASSERT_TRUE(internal::smooth_normals(solver, half.target, weak_weights, weakly_smoothed));
+    EXPECT_EQ(weakly_smoothed, weakly_smoothed_exactly);
+  }
+}

@@ -391,6 +391,44 @@ TEST(VisibilityVoting, VotesAndContractionVectorsOrientASphereOutward)
       EXPECT_EQ(side[i] > 0., s.unoriented[i] * s.sphere.true_normals[i] > 0.) << i;
 }
 
+TEST(NormalEnds, TheEndsLieAlongEachNormalAtTheOffset)
+{
+  const std::vector<Point> points{Point(0, 0, 0), Point(1, 2, 3), Point(4, 4, 4)};
+  const std::vector<Vector> normals{Vector(0, 0, 2), Vector(-3, 0, 0), Vector(0, 0, 0)};
+  std::vector<Point> front, back;
+  internal::normal_ends(points, normals, 0.5, front, back);
+  ASSERT_EQ(front.size(), 3u);
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(front[0], Point(0, 0, 0.5));
+  EXPECT_EQ(back[0], Point(0, 0, -0.5));
+  EXPECT_EQ(front[1], Point(0.5, 2, 3));
+  EXPECT_EQ(back[1], Point(1.5, 2, 3));
+  EXPECT_EQ(front[2], points[2]) << "a zero normal has no ends";
+  EXPECT_EQ(back[2], points[2]);
+}
+
+TEST(VisibilityVoting, TheEndsOfEachNormalOrientASphereOutward)
+{
+  // Whatever the sign of its normal, a point of a sphere is seen by its outer end.
+  const Contracted_sphere s = contracted_sphere();
+  std::vector<Point> front, back;
+  internal::normal_ends(s.sphere.points, s.unoriented, 0.01, front, back);
+  std::vector<int> votes;
+  ASSERT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
+    front, back, internal::viewcube_viewpoints(), 1., 1., [](std::size_t) { return true; }, votes));
+  const std::vector<Vector> oriented =
+    internal::orient_by_side_votes(s.unoriented, internal::side_votes(s.unoriented, front, back, votes));
+  std::size_t voted = 0, right = 0;
+  for (std::size_t i = 0; i < votes.size(); ++i)
+    if (votes[i] != 0)
+    {
+      ++voted;
+      right += oriented[i] * s.sphere.true_normals[i] > 0.;
+    }
+  EXPECT_GT(voted, s.sphere.points.size() / 2);
+  EXPECT_EQ(right, voted) << "an inner end was seen";
+}
+
 TEST(ScannerVotes, APointSeenByAScannerVotesForItsSideFacingIt)
 {
   const shapes::Sample sphere = shapes::sphere(3000, Point(0, 0, 0), 0.8, 5);
@@ -466,7 +504,7 @@ std::vector<char> open_pieces_of(const std::vector<Point>& points, const std::ve
   EXPECT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
     points, points, viewpoints, 1., 1., [](std::size_t) { return true; }, votes, {}, nullptr,
     [&](std::size_t view, const std::vector<char>& visible) { sides.add_view(view, visible); }));
-  const std::vector<char> open = sides.open_pieces();
+  const std::vector<char> open = sides.open_pieces(internal::open_piece_two_sided_share);
   if (upper_side_votes)
   {
     upper_side_votes->assign(points.size(), 0.);
@@ -519,6 +557,27 @@ TEST(OpenPieces, AnOpenPieceIsTurnedToItsConvexSide)
     EXPECT_EQ(oriented[i], cap.true_normals[i]);
   internal::turn_to_convex_side(cap.points, contracted, component, {1}, oriented);
   EXPECT_EQ(oriented, cap.true_normals) << "the convex side stays";
+}
+
+TEST(OpenPieces, TheNeighboursCentroidsTurnAnOpenPieceToItsConvexSide)
+{
+  // Without a contraction: the centroids of a cap's neighbours lie toward its centre of curvature.
+  const shapes::Sample cap = shapes::sphere(2000, Point(0, 0, 0), 1., 3, true);
+  std::vector<Vector> inward;
+  for (const Vector& n : cap.true_normals)
+    inward.push_back(-n);
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(cap.points, inward, 10);
+  const std::vector<Point> centroids = internal::neighbour_centroids(nb.graph, cap.points);
+  ASSERT_EQ(centroids.size(), cap.points.size());
+  std::size_t inside = 0;
+  for (const Point& c : centroids)
+    inside += (c - CGAL::ORIGIN).squared_length() < 1.;
+  EXPECT_GT(inside, cap.points.size() * 9 / 10);
+  std::vector<Vector> oriented = inward;
+  internal::turn_to_convex_side(cap.points, centroids, std::vector<std::size_t>(cap.points.size(), 0), {1},
+                                oriented);
+  EXPECT_EQ(oriented, cap.true_normals);
 }
 
 TEST(VisibilityVoting, CancelStopsBetweenRounds)

@@ -38,10 +38,13 @@ namespace CGAL {
    The points are normalized (bounding box centred at the origin, diagonal
    1.6); the k nearest neighbours of each point are filtered to the k/2 with
    the smallest tangential-favoured distance; the points are contracted once
-   by a constrained Laplacian smoothing; the input and contracted points are
-   seen together from each viewpoint by the hidden point removal operator,
+   by a constrained Laplacian smoothing (or, with a positive `normal_offset`,
+   each point gets the two ends x_i +- delta n_i of its normal instead); the
+   input and contracted points (or the ends) are seen together from each
+   viewpoint by the hidden point removal operator,
    which votes a confidence c_i per point; the normals are flipped by the
-   votes and the contraction vectors, then smoothed twice with the Laplacian,
+   votes and the contraction vectors (or the votes alone), then smoothed
+   twice with the Laplacian,
    weighted by c_i^2 and by the majority orientation of each connected piece
    (where no orientation holds most of a piece, as on a thin part whose two
    sheets the neighbour graph links, the first smoothing's result may stay).
@@ -92,14 +95,28 @@ namespace CGAL {
        \cgalParamType{`std::size_t`, at least 1; larger than the number of points, it is clamped}
        \cgalParamDefault{10}
      \cgalParamNEnd
+     \cgalParamNBegin{normal_offset}
+       \cgalParamDescription{0: the views compare each input point with its contracted point, as in
+                             the paper. Positive: delta / E, E the mean distance of a point to its k
+                             nearest neighbours; no contraction is solved, the views compare the two
+                             ends x_i + delta n_i and x_i - delta n_i of each point's normal, and a
+                             point votes for the side whose end they see. With 0.25, on 84 closed
+                             meshes of CGAL's data the outward share is 0.1-0.3 points higher on
+                             average (clean to 3 % noise) and a call takes 10-20 % less time; on 49
+                             meshes with a border (open sheets) the consistency is 0.5-0.9 points
+                             lower (doc/tuning.md, "The two ends of each point's normal")}
+       \cgalParamType{`double`, zero or positive and finite}
+       \cgalParamDefault{0}
+     \cgalParamNEnd
      \cgalParamNBegin{attraction_weight}
-       \cgalParamDescription{W_H, the weight keeping contracted points near the input ones}
+       \cgalParamDescription{W_H, the weight keeping contracted points near the input ones
+                             (with `normal_offset` 0 only, the default)}
        \cgalParamType{`double`, positive}
        \cgalParamDefault{2}
      \cgalParamNEnd
      \cgalParamNBegin{contraction_weight}
        \cgalParamDescription{W_L, the weight of the Laplacian in the contraction, in the
-                             normalized frame (inverse length)}
+                             normalized frame (inverse length; with `normal_offset` 0 only, the default)}
        \cgalParamType{`double`, positive}
        \cgalParamDefault{1/(5E), E the mean distance of a point to its k nearest neighbours}
      \cgalParamNEnd
@@ -217,7 +234,8 @@ namespace CGAL {
                          edges leave the tangent planes by a mean slope above 0.2 goes to
                          conjugate gradients at once (doc/tuning.md, "Sparse solver"); where the
                          factor is analysed, the contraction is solved by conjugate gradients to
-                         10^-6 meanwhile (doc/tuning.md, "The contraction while the factor is
+                         10^-6 meanwhile (with a positive `normal_offset`, the views run
+                         meanwhile) (doc/tuning.md, "The contraction while the factor is
                          analysed"); where it is kept, a system that pins a tenth of the points or
                          more beyond the diagonal of L^T L (the first confidence scale's) is
                          solved by conjugate gradients too (doc/tuning.md, "The first confidence
@@ -234,7 +252,8 @@ namespace CGAL {
        \cgalParamDescription{called with each stage's intermediate result, for figures and
                              debugging: the stage name ("input", "contracted", "voted",
                              "first smoothing", "solved", "output"), the points in the normalized
-                             frame (the contracted points for "contracted") and the normals then.
+                             frame (the contracted points for "contracted", or the inner ends
+                             x_i - delta n_i with a positive `normal_offset`) and the normals then.
                              The stages up to "solved" see the solved points; "output" sees every
                              distinct point}
        \cgalParamType{`std::function<void(const char*, const std::vector<Epick::Point_3>&,
@@ -253,8 +272,8 @@ namespace CGAL {
    the algorithm. `points.erase(result, points.end())` removes what is left unoriented.
 
    \throws std::invalid_argument, before anything is read or written, when a
-   parameter has an impossible value (k = 0, a non-positive or non-finite
-   weight, a non-positive or non-finite gamma, an empty or non-finite viewpoint range, a
+   parameter has an impossible value (k = 0, a negative or non-finite normal
+   offset, a non-positive or non-finite weight, a non-positive or non-finite gamma, an empty or non-finite viewpoint range, a
    viewpoint too far from the points to be mapped to the normalized frame
    (only then after reading the points, still before writing), a viewcube
    size other than 6, 14 or 26, no

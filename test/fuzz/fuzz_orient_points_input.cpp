@@ -49,11 +49,12 @@ bool orientable(const op::Entry& e)
 }
 
 /// Orients `points` and checks the documented outcome against `before`.
-void orient_and_check(std::vector<op::Entry>& points, std::size_t neighbors)
+void orient_and_check(std::vector<op::Entry>& points, std::size_t neighbors, double normal_offset)
 {
   const std::vector<op::Entry> before = points;
   const auto first_unoriented =
     CGAL::orient_by_contraction_visibility(points, CGAL::parameters::number_of_neighbors(neighbors)
+                                                     .normal_offset(normal_offset)
                                                      .point_map(CGAL::Nth_of_tuple_property_map<0, op::Entry>())
                                                      .normal_map(CGAL::Nth_of_tuple_property_map<1, op::Entry>()));
   const std::size_t oriented = std::size_t(first_unoriented - points.begin());
@@ -134,6 +135,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!input.has_normals)
     for (op::Entry& e : input.finite)
       std::get<1>(e) = op::Vector(0, 0, std::get<2>(e) % 2 ? 1. : -1.);
-  orient_and_check(input.finite, 1 + data[0] / 4 % 16);
+  // The first byte also picks the neighbours and the contraction or the ends of the normals.
+  orient_and_check(input.finite, 1 + data[0] / 4 % 16, data[0] & 64 ? 0.25 : 0.);
   return 0;
 }

@@ -33,6 +33,7 @@ namespace internal_np {
 enum number_of_neighbors_t { number_of_neighbors };
 enum attraction_weight_t { attraction_weight };
 enum contraction_weight_t { contraction_weight };
+enum normal_offset_t { normal_offset };
 enum viewpoints_t { viewpoints };
 enum hpr_radius_exponent_t { hpr_radius_exponent };
 enum confidence_map_t { confidence_map };
@@ -99,6 +100,7 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(number_of_neighbors_t, number_of_neighbors, number_of_neighbors)
   CGAL_add_named_parameter(attraction_weight_t, attraction_weight, attraction_weight)
   CGAL_add_named_parameter(contraction_weight_t, contraction_weight, contraction_weight)
+  CGAL_add_named_parameter(normal_offset_t, normal_offset, normal_offset)
   CGAL_add_named_parameter(viewpoints_t, viewpoints, viewpoints)
   CGAL_add_named_parameter(hpr_radius_exponent_t, hpr_radius_exponent, hpr_radius_exponent)
   CGAL_add_named_parameter(confidence_map_t, confidence_map, confidence_map)
@@ -155,6 +157,7 @@ orientation_parameters(const Named_function_parameters<T, Tag, internal_np::No_p
 CGAL_add_orientation_parameter(number_of_neighbors_t, number_of_neighbors)
 CGAL_add_orientation_parameter(attraction_weight_t, attraction_weight)
 CGAL_add_orientation_parameter(contraction_weight_t, contraction_weight)
+CGAL_add_orientation_parameter(normal_offset_t, normal_offset)
 CGAL_add_orientation_parameter(viewpoints_t, viewpoints)
 CGAL_add_orientation_parameter(hpr_radius_exponent_t, hpr_radius_exponent)
 CGAL_add_orientation_parameter(confidence_map_t, confidence_map)

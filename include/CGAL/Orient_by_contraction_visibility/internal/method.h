@@ -3,8 +3,9 @@
 //
 // The method composed from its steps (paper, Section 3), each in its own
 // header: on the orientable points, exact duplicates are oriented once, the
-// points are normalized (step 1), the neighbourhoods, the contraction, the
-// visibility votes and the two smoothings (steps 2-7) run on at most
+// points are normalized (step 1), the neighbourhoods, the contraction (or the
+// two ends of each normal in its place), the visibility votes and the two
+// smoothings (steps 2-7) run on at most
 // `maximum_number_of_solved_points` of them, and the signs are carried to the
 // others (solved_subset.h).
 
@@ -19,6 +20,7 @@
 #include <CGAL/Orient_by_contraction_visibility/internal/laplacian.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/screened_laplacian_solver.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/contraction.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/normal_ends.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/visibility_voting.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/scanner_votes.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/open_pieces.h>
@@ -91,14 +93,24 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   if (!progress.report(neighborhoods_done))
     return false;
 
-  // One contraction (eq. 1-2). Without any extent (all points coincide) nothing moves.
-  std::vector<Point> contracted(points);
-  const double w_l = settings.contraction_weight ? *settings.contraction_weight
-                                                 : Defaults::contraction_factor / neighborhoods.mean_extent;
-  if (neighborhoods.mean_extent > 0. && std::isfinite(w_l) && w_l > 0.)
-    if (!contract_points(solver, points, w_l, settings.attraction_weight, contracted))
-      contracted = points;
-  report("contracted", contracted, input_normals);
+  // The two images of each point that the views compare: x_i +- delta n_i, or p_i and the
+  // contraction's s_i (eq. 1-2). Without any extent (all points coincide) nothing moves.
+  std::vector<Point> outer(points), inner(points);
+  const bool contract = settings.normal_offset == 0.;
+  if (!contract)
+  {
+    normal_ends(points, input_normals, settings.normal_offset * neighborhoods.mean_extent, outer, inner);
+    solver.start_without_contraction();
+  }
+  else
+  {
+    const double w_l = settings.contraction_weight ? *settings.contraction_weight
+                                                   : Defaults::contraction_factor / neighborhoods.mean_extent;
+    if (neighborhoods.mean_extent > 0. && std::isfinite(w_l) && w_l > 0.)
+      if (!contract_points(solver, points, w_l, settings.attraction_weight, inner))
+        inner = points;
+  }
+  report("contracted", inner, input_normals);
   if (!progress.report(contraction_done))
     return false;
 
@@ -124,7 +136,7 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   std::optional<Sides_seen> sides_seen;
   if (find_open_pieces)
     sides_seen.emplace(points, input_normals, neighborhoods.graph, component, number_of_components, viewpoints);
-  if (!visibility_votes<ConcurrencyTag>(points, contracted, viewpoints, settings.hpr_radius_exponent, sample_share,
+  if (!visibility_votes<ConcurrencyTag>(outer, inner, viewpoints, settings.hpr_radius_exponent, sample_share,
                                         views_done_after(0), votes, visibility.viewpoint_group,
                                         check_undecided ? &group_votes : nullptr,
                                         [&](std::size_t view, const std::vector<char>& visible) {
@@ -139,7 +151,10 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return false;
   // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
   const double facing_weight = double(viewpoints.size()) * sample_share;
-  const std::vector<char> open = sides_seen ? sides_seen->open_pieces() : std::vector<char>();
+  const std::vector<char> open =
+    sides_seen
+      ? sides_seen->open_pieces(contract ? open_piece_two_sided_share : open_piece_two_sided_share_of_normal_ends)
+      : std::vector<char>();
   // The side the facing votes alone give each point (scanners, sensors, the upper views of an open
   // piece): added to the paper's votes, or replacing them on an open piece, and a result against it
   // counts as a disagreement (consistency_selection.h).
@@ -147,8 +162,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   add_facing_votes(sensor_side, facing, 1., facing_side_of_point);
   if (!open.empty())
     sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
-  const auto with_facing = [&](const std::vector<int>& contraction_votes) {
-    std::vector<double> side = side_votes(input_normals, points, contracted, contraction_votes);
+  const auto with_facing = [&](const std::vector<int>& view_votes) {
+    std::vector<double> side = side_votes(input_normals, outer, inner, view_votes);
     for (std::size_t i = 0; i < side.size(); ++i)
       side[i] = (open.empty() || !open[component[i]] ? side[i] : 0.) + facing_weight * facing_side_of_point[i];
     return side;
@@ -175,7 +190,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
         [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
     return false;
   if (!open.empty())
-    turn_to_convex_side(points, contracted, component, open, oriented);
+    turn_to_convex_side(points, contract ? inner : neighbour_centroids(neighborhoods.graph, points), component, open,
+                        oriented);
 
   // Optional: pieces on which the two viewpoint groups disagree are propagated.
   if (check_undecided && group_votes.size() == 2)

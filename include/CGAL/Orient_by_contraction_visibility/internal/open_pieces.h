@@ -15,8 +15,9 @@
 // (scanner_votes.h) of the viewpoints on one side of its mean plane, the
 // upper side (+z first, as mst_orient_normals() turns its seed up), which
 // orient it consistently; after the smoothing it is turned to its convex
-// side where it has one, since the contraction moves a surface toward its
-// concave side and the outside of a scanned object is convex.
+// side where it has one, since the contraction, like the centroid of each
+// point's neighbours, moves a surface toward its concave side and the
+// outside of a scanned object is convex.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_OPEN_PIECES_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_OPEN_PIECES_H
@@ -38,8 +39,12 @@ namespace internal {
 
 /// A piece is open when more than this share of the views that see its
 /// points (each point counting its smaller side) see them from behind
-/// (figures in doc/tuning.md, "Pieces seen from both sides").
+/// (figures in doc/tuning.md, "Pieces seen from both sides"). The views of
+/// the normals' ends see less of a one-sided scan from behind than those of
+/// the contracted points (`hippo1.ply`'s main piece: 0.219 against 0.243):
+/// they take a lower share ("The two ends of each point's normal").
 constexpr double open_piece_two_sided_share = 0.22;
+constexpr double open_piece_two_sided_share_of_normal_ends = 0.2;
 
 /// Views closer than this cosine to a point's tangent plane see it at a
 /// grazing angle and tell neither side.
@@ -59,8 +64,9 @@ constexpr std::size_t open_piece_rings = 3;
 /// noisy normal tilts that much.
 constexpr double neighbourhood_grazing_cosine = 0.7;
 
-/// An open piece whose contraction moves it more than this share (of the
-/// moves along its normals) toward the side it faces is turned around.
+/// An open piece that its contraction (or its neighbours' centroids) moves
+/// more than this share (of the moves along its normals) toward the side it
+/// faces is turned around.
 constexpr double concave_share = 0.1;
 
 /// Records, while the views are voted, which views see each point, then
@@ -85,8 +91,8 @@ public:
     mean_planes(number_of_components);
   }
 
-  /// One view's visibility of P then S (as visibility_votes() marks it): a
-  /// point is seen when p_i or s_i is.
+  /// One view's visibility of the two images of the points (as
+  /// visibility_votes() marks them): a point is seen when either image is.
   void add_view(std::size_t view, const std::vector<char>& visible)
   {
     const std::size_t n = m_points.size();
@@ -96,8 +102,9 @@ public:
         m_seen_by[i] |= bit;
   }
 
-  /// The pieces seen from both sides, once every view is added.
-  std::vector<char> open_pieces()
+  /// The pieces seen from both sides in more than `two_sided_share` of
+  /// their sightings, once every view is added.
+  std::vector<char> open_pieces(double two_sided_share)
   {
     count_sides();
     const std::size_t number_of_components = m_centroid.size();
@@ -110,7 +117,7 @@ public:
     }
     std::vector<char> open(number_of_components, 0);
     for (std::size_t c = 0; c < number_of_components; ++c)
-      open[c] = behind[c] > open_piece_two_sided_share * seen[c];
+      open[c] = behind[c] > two_sided_share * seen[c];
     return open;
   }
 
@@ -226,17 +233,35 @@ private:
   std::vector<Vector> m_plane_normal;
 };
 
-/// Turns each open piece of `oriented` whose contraction moves it, by more
-/// than `concave_share` of its moves along the normals, toward the side its
-/// normals face (its concave side) around.
-inline void turn_to_convex_side(const std::vector<Point>& points, const std::vector<Point>& contracted,
+/// The centroid of each point's neighbours in `graph` (the point itself
+/// where it has none): like the contraction, it lies on the concave side.
+inline std::vector<Point> neighbour_centroids(const Neighbor_graph& graph, const std::vector<Point>& points)
+{
+  std::vector<Point> centroids(points);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    Vector sum(0., 0., 0.);
+    for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
+      sum = sum + (points[*j] - CGAL::ORIGIN);
+    const std::size_t count = std::size_t(graph.end(i) - graph.begin(i));
+    if (count > 0)
+      centroids[i] = CGAL::ORIGIN + sum / double(count);
+  }
+  return centroids;
+}
+
+/// Turns each open piece of `oriented` that `toward_concave` (its contracted
+/// points or neighbour_centroids()) moves, by more than `concave_share` of
+/// its moves along the normals, toward the side its normals face (its
+/// concave side) around.
+inline void turn_to_convex_side(const std::vector<Point>& points, const std::vector<Point>& toward_concave,
                                 const std::vector<std::size_t>& component, const std::vector<char>& open,
                                 std::vector<Vector>& oriented)
 {
   std::vector<double> outward(open.size(), 0.), moved(open.size(), 0.);
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    const double along = (points[i] - contracted[i]) * oriented[i];
+    const double along = (points[i] - toward_concave[i]) * oriented[i];
     outward[component[i]] += along;
     moved[component[i]] += std::abs(along);
   }

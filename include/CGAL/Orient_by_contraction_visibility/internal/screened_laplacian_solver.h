@@ -131,6 +131,10 @@ public:
     m_traits.solver().analyzePattern(m_matrix->matrix());
   }
 
+  /// Nothing to start: the pattern is analysed on construction (see
+  /// Default_screened_laplacian_solver::start_without_contraction()).
+  void start_without_contraction() {}
+
   /// X = (L^T L + diag(d))^-1 diag(d) B; an iterative solver starts from
   /// `start` when given, else from B. Returns false if the solver fails
   /// (the matrix is singular when a component of the graph has d = 0 on
@@ -336,6 +340,18 @@ public:
   // The analysis holds `this`.
   Default_screened_laplacian_solver(const Default_screened_laplacian_solver&) = delete;
   Default_screened_laplacian_solver& operator=(const Default_screened_laplacian_solver&) = delete;
+
+  /// Without a contraction the first system is a smoothing's: the factor's
+  /// analysis starts now, on a second thread if `in_parallel` (beside the
+  /// views, which come first), and every system is solved as the later ones.
+  void start_without_contraction()
+  {
+    if (!m_first_system)
+      return;
+    m_first_system.reset();
+    m_analysis_started = true;
+    m_analysis = std::async(m_in_parallel ? std::launch::async : std::launch::deferred, [this] { analyse(); });
+  }
 
   /// Whether every system after the first is solved by conjugate gradients (no factor is kept).
   bool is_iterative()

@@ -32,7 +32,11 @@ struct Defaults
   static constexpr std::size_t number_of_neighbors = 10; // Section 3.1; eq. 3 keeps k/2
   static constexpr double attraction_weight = 2.;        // W_H, Section 3.1
   static constexpr double contraction_factor = 1. / 5.;  // W_L = 1 / (5 E), Section 3.1
-  static constexpr double hpr_radius_exponent = 1.;      // gamma, "gamma of hidden point removal"
+  /// 0: the views compare p_i and its contracted s_i, as in the paper; above
+  /// 0, delta / E of the two ends x_i +- delta n_i that they compare instead;
+  /// "The two ends of each point's normal".
+  static constexpr double normal_offset = 0.;
+  static constexpr double hpr_radius_exponent = 1.; // gamma, "gamma of hidden point removal"
   /// gamma of the scanners' facing votes; "Scanner positions".
   static constexpr double facing_radius_exponent = 2.;
   /// {1} is the paper's formulation; "Weight of the votes in eq. 4".
@@ -50,8 +54,10 @@ namespace internal {
 
 /// Receives the intermediate results of the method (for figures and
 /// debugging): a stage name ("input", "contracted", "voted", "first
-/// smoothing", "solved", "output"), points in the normalized frame (the
-/// contracted ones for "contracted") and the normals at that stage. The
+/// smoothing", "solved", "output"), points in the normalized frame (for
+/// "contracted", the inner images that the views compare with the outer
+/// ones: the contracted points, or x_i - delta n_i) and the normals at that
+/// stage. The
 /// stages up to "solved" see the solved points only; "output" sees every
 /// distinct point. "first smoothing" is reported for the first confidence
 /// weight scale only.
@@ -72,7 +78,8 @@ struct Settings
 {
   std::size_t number_of_neighbors = Defaults::number_of_neighbors;
   double attraction_weight = Defaults::attraction_weight;
-  std::optional<double> contraction_weight; // W_L; by default contraction_factor / E
+  std::optional<double> contraction_weight;       // W_L; by default contraction_factor / E
+  double normal_offset = Defaults::normal_offset; // 0: the contraction
   double hpr_radius_exponent = Defaults::hpr_radius_exponent;
   std::vector<std::array<double, 3> > viewpoints; // in the input's coordinates; empty: the viewcube
   std::size_t number_of_viewcube_viewpoints = Defaults::number_of_viewcube_viewpoints;
@@ -94,6 +101,8 @@ inline std::string settings_error(const Settings& s)
     return "attraction_weight must be positive and finite";
   if (s.contraction_weight && !positive(*s.contraction_weight))
     return "contraction_weight must be positive and finite";
+  if (!(std::isfinite(s.normal_offset) && s.normal_offset >= 0.))
+    return "normal_offset must be zero or positive and finite";
   if (!positive(s.hpr_radius_exponent)) // R > max |q| (Katz et al.): else far points flip through the viewpoint
     return "hpr_radius_exponent must be positive and finite";
   for (const std::array<double, 3>& v : s.viewpoints)
@@ -175,6 +184,7 @@ Settings read_settings(const NamedParameters& np)
   s.attraction_weight = choose_parameter(get_parameter(np, internal_np::attraction_weight), s.attraction_weight);
   if (!is_default_parameter<NamedParameters, internal_np::contraction_weight_t>::value)
     s.contraction_weight = choose_parameter(get_parameter(np, internal_np::contraction_weight), 1.);
+  s.normal_offset = choose_parameter(get_parameter(np, internal_np::normal_offset), s.normal_offset);
   s.hpr_radius_exponent =
     choose_parameter(get_parameter(np, internal_np::hpr_radius_exponent), s.hpr_radius_exponent);
   s.viewpoints = read_viewpoints(get_parameter(np, internal_np::viewpoints));

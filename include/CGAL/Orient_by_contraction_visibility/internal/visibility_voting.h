@@ -5,7 +5,9 @@
 // (paper, Sections 3.2 and 3.3). The input points P and the contracted points
 // S are seen together from each viewpoint: c_i += 1 when p_i is visible,
 // c_i -= 1 when s_i is. Then n_i is flipped where c_i (n_i . v_i) < 0, with
-// v_i = x_i - x'_i the contraction vector.
+// v_i = x_i - x'_i the contraction vector. The two ends of each normal
+// (normal_ends.h) are voted the same way, the outer end as p_i and the inner
+// one as s_i: v_i is then along n_i, and n_i is flipped where c_i < 0.
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_VISIBILITY_VOTING_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_VISIBILITY_VOTING_H

@@ -34,7 +34,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
     remove_outliers simplify
     normals_pca normal_neighbors_auto normals_input normals_input_drop non_finite_points method_mst method_mst_each_piece method_none
     # The orienter's parameters.
-    confidence viewpoints_6 viewpoints_26 viewpoints_file sensor_properties scan_index_property weights
+    confidence viewpoints_6 viewpoints_26 viewpoints_file sensor_properties scan_index_property weights normal_offset
     solved_points
     # Poisson and picture.
     reconstruct_off reconstruct_ply reconstruct_obj trim_open_surface failed_reconstruction_keeps_output render render_back_facing
@@ -432,6 +432,10 @@ elseif(CASE STREQUAL "solved_points")
   sphere(sphere.xyz 3000)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --solved-points 800
                   CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --min-outward 0.99)
+elseif(CASE STREQUAL "normal_offset")
+  sphere(sphere.xyz 3000)
+  tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --normal-offset 0.25
+                  CHECK_ARGS points "${WORK}/sphere.xyz" "${OUT}" --min-outward 0.99)
 elseif(CASE STREQUAL "weights")
   sphere(sphere.xyz 1500)
   tool_then_check(TOOL_ARGS "${WORK}/sphere.xyz" -o "${OUT}" --neighbors 12 --attraction-weight 3
@@ -560,7 +564,8 @@ elseif(CASE STREQUAL "help")
   foreach(option -o --ascii --confidence --drop-unoriented --reconstruct --mesh-resolution --trim --render --size --view --up --quiet --remove-outliers --simplify
                  --normals --normal-neighbors --method --neighbors --viewpoints --viewpoints-file --sensor-properties
                  --scan-index-property
-                 --hpr-exponent --attraction-weight --contraction-weight --confidence-scales --mst-neighbors --help)
+                 --hpr-exponent --normal-offset --attraction-weight --contraction-weight --confidence-scales
+                 --mst-neighbors --help)
     string(FIND "${out}" "  ${option} " at)
     if(at EQUAL -1)
       string(FIND "${out}" " ${option}," at)

@@ -121,6 +121,12 @@ Orientation:
                              the side of its normal that faces its own scanner
   --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
                              (default @G@; G > 0)
+  --normal-offset D          0: the views compare each point with its
+                             contracted point (the paper's, default @NO@);
+                             D > 0: no contraction, they compare the ends
+                             x +- D E n of each normal (0.25 is 10-20 %
+                             faster, as good on closed shapes, a little
+                             worse on open sheets)
   --attraction-weight W      W_H of the contraction (default @WH@; W > 0)
   --contraction-weight W     W_L of the contraction (default @WL@, E the
                              mean neighbourhood extent; W > 0)
@@ -154,6 +160,7 @@ overwrites none.
   };
   fill("@K@", std::to_string(D::number_of_neighbors));
   fill("@G@", number(D::hpr_radius_exponent));
+  fill("@NO@", number(D::normal_offset));
   fill("@WH@", number(D::attraction_weight));
   fill("@WL@", "1/(" + number(1. / D::contraction_factor) + "E)");
   std::string scales;

@@ -49,6 +49,7 @@ struct Options
   std::array<std::string, 3> sensor_properties; // empty names: none
   std::string scan_index_property;              // empty: none
   double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
+  double normal_offset = CGAL::Orient_by_contraction_visibility::Defaults::normal_offset;
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
   std::optional<double> contraction_weight;
   std::vector<double> confidence_scales =
@@ -151,6 +152,7 @@ inline void check_orienter_limits(const Options& o)
   s.number_of_neighbors = o.neighbors;
   s.number_of_viewcube_viewpoints = o.viewpoint_count;
   s.hpr_radius_exponent = o.hpr_exponent;
+  s.normal_offset = o.normal_offset;
   s.attraction_weight = o.attraction_weight;
   s.contraction_weight = o.contraction_weight;
   s.confidence_weight_scales = o.confidence_scales;
@@ -162,6 +164,7 @@ inline void check_orienter_limits(const Options& o)
     {"number_of_neighbors", "--neighbors"},
     {"number_of_viewcube_viewpoints", "--viewpoints"},
     {"hpr_radius_exponent", "--hpr-exponent"},
+    {"normal_offset", "--normal-offset"},
     {"attraction_weight", "--attraction-weight"},
     {"contraction_weight", "--contraction-weight"},
     {"confidence_weight_scales", "--confidence-scales"},
@@ -287,6 +290,11 @@ inline Options parse_options(int argc, char** argv)
     else if (name == "--hpr-exponent")
     {
       o.hpr_exponent = parse_double(name, next());
+      given_weights = true;
+    }
+    else if (name == "--normal-offset")
+    {
+      o.normal_offset = parse_double(name, next());
       given_weights = true;
     }
     else if (name == "--attraction-weight")
@@ -436,7 +444,7 @@ inline Options parse_options(int argc, char** argv)
   {
     if (cv_options)
       throw Error("--neighbors, --viewpoints(-file), --sensor-properties, --scan-index-property, --hpr-exponent, "
-                  "--solved-points and the weights apply to --method contraction-visibility only");
+                  "--normal-offset, --solved-points and the weights apply to --method contraction-visibility only");
     if (o.confidence)
       throw Error("--confidence needs --method contraction-visibility (the votes come from it)");
   }

@@ -57,6 +57,7 @@ void with_orienter_parameters(const Options& o, const std::vector<Point>& scanne
                     .normal_map(Normal_map())
                     .confidence_map(Vote_map{&votes})
                     .number_of_viewcube_viewpoints(o.viewpoint_count)
+                    .normal_offset(o.normal_offset)
                     .attraction_weight(o.attraction_weight)
                     .hpr_radius_exponent(o.hpr_exponent)
                     .confidence_weight_scales(o.confidence_scales)

@@ -79,6 +79,9 @@ const Error_row option_error_rows[] = {
   {"simplify_text", "--simplify fine", "--simplify expects a number"},
   {"normal_neighbors_small", "--normal-neighbors 4", "at least 6 for jet"},
   {"normal_neighbors_text", "--normal-neighbors many", "--normal-neighbors expects a whole number, not 'many'"},
+  {"normal_offset_negative", "--normal-offset -0.25",
+   "--normal-offset: the orienter's normal_offset must be zero or positive"},
+  {"normal_offset_text", "--normal-offset quarter", "--normal-offset expects a number"},
   {"attraction_negative", "--attraction-weight -2",
    "--attraction-weight: the orienter's attraction_weight must be positive"},
   {"attraction_zero", "--attraction-weight 0",
@@ -234,11 +237,12 @@ const Parsed_row parsed_rows[] = {
   {"normals_input", "in.xyz -o out.ply --normals input", [](op::Options& o) { o.normals = op::Normals::input; }},
   {"orienter_parameters",
    "in.xyz -o out.ply --neighbors 1 --viewpoints 26 --hpr-exponent 2 --attraction-weight 3 --contraction-weight 0.5 "
-   "--confidence-scales 0.5,2 --solved-points 800",
+   "--confidence-scales 0.5,2 --solved-points 800 --normal-offset 0.5",
    [](op::Options& o) {
      o.neighbors = 1; // the library's lower limit, the tool's too
      o.viewpoint_count = 26;
      o.hpr_exponent = 2.;
+     o.normal_offset = 0.5;
      o.attraction_weight = 3.;
      o.contraction_weight = 0.5;
      o.confidence_scales = {0.5, 2.};

@@ -44,6 +44,34 @@ void expect_one_common_unit_normal(const std::vector<Vector_3>& oriented)
     EXPECT_EQ(n, oriented.front());
 }
 
+/// Points with unoriented normals.
+struct Unoriented_set
+{
+  std::vector<Point_3> points;
+  std::vector<Vector_3> normals;
+};
+
+/// n copies of one point, every third normal -z, the others +z.
+Unoriented_set identical_points(std::size_t n)
+{
+  Unoriented_set set{std::vector<Point_3>(n, Point_3(1, 2, 3)), std::vector<Vector_3>(n, Vector_3(0, 0, 1))};
+  for (std::size_t i = 0; i < n; i += 3)
+    set.normals[i] = Vector_3(0, 0, -1);
+  return set;
+}
+
+/// 200 points on a line, their normals alternating +-z.
+Unoriented_set collinear_points()
+{
+  Unoriented_set set;
+  for (int i = 0; i < 200; ++i)
+  {
+    set.points.emplace_back(i, 2 * i, 0);
+    set.normals.emplace_back(0, 0, i % 2 ? 1 : -1);
+  }
+  return set;
+}
+
 } // namespace
 
 TEST(BadInput, EmptyRangeReturnsEnd)
@@ -141,27 +169,18 @@ TEST(BadInput, ExactDuplicatesGetTheSameOrientationAsTheirTwin)
 
 TEST(BadInput, AllPointsIdentical)
 {
-  std::vector<Point_3> points(50, Point_3(1, 2, 3));
-  std::vector<Vector_3> normals(50, Vector_3(0, 0, 1));
-  for (std::size_t i = 0; i < normals.size(); i += 3)
-    normals[i] = Vector_3(0, 0, -1);
+  const Unoriented_set same = identical_points(50);
   std::size_t unoriented = 1;
-  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(same.points, same.normals, &unoriented);
   EXPECT_EQ(unoriented, 0u);
   expect_one_common_unit_normal(oriented);
 }
 
 TEST(BadInput, CollinearPoints)
 {
-  std::vector<Point_3> points;
-  std::vector<Vector_3> normals;
-  for (int i = 0; i < 200; ++i)
-  {
-    points.emplace_back(i, 2 * i, 0);
-    normals.emplace_back(0, 0, i % 2 ? 1 : -1);
-  }
+  const Unoriented_set line = collinear_points();
   std::size_t unoriented = 1;
-  const std::vector<Vector_3> oriented = orienters::contraction_visibility(points, normals, &unoriented);
+  const std::vector<Vector_3> oriented = orienters::contraction_visibility(line.points, line.normals, &unoriented);
   EXPECT_EQ(unoriented, 0u);
   expect_one_common_unit_normal(oriented); // one line, one side
 }
@@ -172,23 +191,14 @@ TEST(BadInput, TheEndsOfTheNormalsOrientDegenerateSetsAlike)
   const auto ends = CGAL::parameters::normal_offset(0.25);
   for (std::size_t n : {1, 2, 5, 50})
   {
-    std::vector<Point_3> points(n, Point_3(1, 2, 3));
-    std::vector<Vector_3> normals(n, Vector_3(0, 0, 1));
-    for (std::size_t i = 0; i < n; i += 3)
-      normals[i] = Vector_3(0, 0, -1);
+    const Unoriented_set same = identical_points(n);
     std::size_t unoriented = 1;
-    expect_one_common_unit_normal(orienters::contraction_visibility(points, normals, &unoriented, ends));
+    expect_one_common_unit_normal(orienters::contraction_visibility(same.points, same.normals, &unoriented, ends));
     EXPECT_EQ(unoriented, 0u) << n;
   }
-  std::vector<Point_3> line;
-  std::vector<Vector_3> normals;
-  for (int i = 0; i < 200; ++i)
-  {
-    line.emplace_back(i, 2 * i, 0);
-    normals.emplace_back(0, 0, i % 2 ? 1 : -1);
-  }
+  const Unoriented_set line = collinear_points();
   std::size_t unoriented = 1;
-  expect_one_common_unit_normal(orienters::contraction_visibility(line, normals, &unoriented, ends));
+  expect_one_common_unit_normal(orienters::contraction_visibility(line.points, line.normals, &unoriented, ends));
   EXPECT_EQ(unoriented, 0u);
 }
 

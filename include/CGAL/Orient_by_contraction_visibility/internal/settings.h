@@ -57,10 +57,9 @@ namespace internal {
 /// smoothing", "solved", "output"), points in the normalized frame (for
 /// "contracted", the inner images that the views compare with the outer
 /// ones: the contracted points, or x_i - delta n_i) and the normals at that
-/// stage. The
-/// stages up to "solved" see the solved points only; "output" sees every
-/// distinct point. "first smoothing" is reported for the first confidence
-/// weight scale only.
+/// stage. The stages up to "solved" see the solved points only; "output"
+/// sees every distinct point. "first smoothing" is reported for the first
+/// confidence weight scale only.
 typedef std::function<void(const char*, const std::vector<Point>&, const std::vector<Vector>&)> Stage_observer;
 
 /// Progress of the stages, as shares of a typical run's time.

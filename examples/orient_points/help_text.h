@@ -124,7 +124,7 @@ Orientation:
   --normal-offset D          0: the views compare each point with its
                              contracted point (the paper's, default @NO@);
                              D > 0: no contraction, they compare the ends
-                             x +- D E n of each normal (0.25 is 10-20 %
+                             x +- D E n of each normal (0.25 is 8-16 %
                              faster, as good on closed shapes, a little
                              worse on open sheets)
   --attraction-weight W      W_H of the contraction (default @WH@; W > 0)

@@ -102,7 +102,7 @@ namespace CGAL {
                              ends x_i + delta n_i and x_i - delta n_i of each point's normal, and a
                              point votes for the side whose end they see. With 0.25, on 84 closed
                              meshes of CGAL's data the outward share is 0.1-0.3 points higher on
-                             average (clean to 3 % noise) and a call takes 10-20 % less time; on 49
+                             average (clean to 3 % noise) and a call of 30K points 8-16 % less time; on 49
                              meshes with a border (open sheets) the consistency is 0.5-0.9 points
                              lower (doc/tuning.md, "The two ends of each point's normal")}
        \cgalParamType{`double`, zero or positive and finite}

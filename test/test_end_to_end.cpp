@@ -464,9 +464,9 @@ TEST(StageObserver, SeesEveryStageInOrderAndTheOutputIsTheResult)
 {
   const shapes::Sample s = shapes::sphere(3000, Point_3(0, 0, 0), 1., 12);
   const std::vector<Vector_3> normals = ground_truth::pca_normals(s.points, 18);
-  // The inner images that the views compare with the input: the contracted points by default, which the
-  // contraction moves off the normals' lines, or with a positive normal_offset the inner ends of the normals.
-  for (const double offset : {CGAL::Orient_by_contraction_visibility::Defaults::normal_offset, 0.25})
+  // The inner images that the views compare with the input: the contracted points (normal_offset 0), which
+  // the contraction moves off the normals' lines, or with a positive normal_offset the inner ends of the normals.
+  for (const double offset : {0., 0.25})
   {
     std::vector<std::string> stages;
     std::vector<Vector_3> observed_output, observed_normals;

@@ -349,8 +349,7 @@ public:
     if (!m_first_system)
       return;
     m_first_system.reset();
-    m_analysis_started = true;
-    m_analysis = std::async(m_in_parallel ? std::launch::async : std::launch::deferred, [this] { analyse(); });
+    start_analysis();
   }
 
   /// Whether every system after the first is solved by conjugate gradients (no factor is kept).
@@ -382,10 +381,7 @@ public:
         wait_for_analysis(); // is_iterative() asked first
       m_matrix->set_screening(d);
       if (!m_analysis_started)
-      {
-        m_analysis_started = true;
-        m_analysis = std::async(m_in_parallel ? std::launch::async : std::launch::deferred, [this] { analyse(); });
-      }
+        start_analysis();
       const bool solved = m_first_system->solve_screened(d, b, x, start);
       m_first_system.reset();
       return solved;
@@ -424,6 +420,13 @@ private:
     }
     else
       m_direct->analysed_solver().touch_factor(); // here, beside the contraction, not in the first smoothing
+  }
+
+  /// Starts the analysis, on a second thread if `in_parallel`.
+  void start_analysis()
+  {
+    m_analysis_started = true;
+    m_analysis = std::async(m_in_parallel ? std::launch::async : std::launch::deferred, [this] { analyse(); });
   }
 
   /// Runs the analysis here if the first system has not started it.

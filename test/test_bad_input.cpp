@@ -235,9 +235,10 @@ TEST(BadInput, ImpossibleParametersThrowBeforeTouchingAnything)
                std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().attraction_weight(0.)), std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().contraction_weight(-1.)), std::invalid_argument);
-  for (double offset : {not_a_number, infinity, -0.25})
+  // Beyond 1e50 and 100 the views' squared distances could overflow: bunny00 came out 13 % outward (1e300, 400).
+  for (double offset : {not_a_number, infinity, -0.25, 1e51, 1e300})
     EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().normal_offset(offset)), std::invalid_argument);
-  for (double gamma : {not_a_number, 0., -1.})
+  for (double gamma : {not_a_number, 0., -1., infinity, 100.5, 400.})
     EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().hpr_radius_exponent(gamma)),
                  std::invalid_argument);
   EXPECT_THROW(CGAL::orient_by_contraction_visibility(data, maps().viewpoints(std::vector<Point_3>())),

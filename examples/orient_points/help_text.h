@@ -120,7 +120,7 @@ Orientation:
                              --viewpoints-file, the first 0: each point gets
                              the side of its normal that faces its own scanner
   --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
-                             (default @G@; G > 0)
+                             (default @G@; 0 < G <= 100)
   --normal-offset D          0: the views compare each point with its
                              contracted point (the paper's, default @NO@);
                              D > 0: no contraction, they compare the ends

@@ -105,7 +105,7 @@ namespace CGAL {
                              average (clean to 3 % noise) and a call of 30K points 8-16 % less time; on 49
                              meshes with a border (open sheets) the consistency is 0.5-0.9 points
                              lower (doc/tuning.md, "The two ends of each point's normal")}
-       \cgalParamType{`double`, zero or positive and finite}
+       \cgalParamType{`double`, zero or positive, at most 10^50}
        \cgalParamDefault{0}
      \cgalParamNEnd
      \cgalParamNBegin{attraction_weight}
@@ -155,7 +155,8 @@ namespace CGAL {
                              flipping sphere's radius is the largest distance to the viewpoint
                              times 10^gamma; larger values see more points, including some that
                              are hidden. The facing votes of given `viewpoints` use gamma = 2}
-       \cgalParamType{`double`, positive and finite (the sphere must enclose the points)}
+       \cgalParamType{`double`, positive (the sphere must enclose the points), at most 100 (beyond, the
+                      views' squared distances could overflow)}
        \cgalParamDefault{1}
      \cgalParamNEnd
      \cgalParamNBegin{view_sample_share}

@@ -52,6 +52,13 @@ struct Defaults
 
 namespace internal {
 
+/// The largest `hpr_radius_exponent` and `normal_offset`: beyond, the
+/// squared distances of the views (the flipping sphere's radius, the ends of
+/// the normals) could leave the range of double, and every view would see
+/// nothing.
+constexpr double maximum_hpr_radius_exponent = 100.;
+constexpr double maximum_normal_offset = 1e50;
+
 /// Receives the intermediate results of the method (for figures and
 /// debugging): a stage name ("input", "contracted", "voted", "first
 /// smoothing", "solved", "output"), points in the normalized frame (for
@@ -100,10 +107,11 @@ inline std::string settings_error(const Settings& s)
     return "attraction_weight must be positive and finite";
   if (s.contraction_weight && !positive(*s.contraction_weight))
     return "contraction_weight must be positive and finite";
-  if (!(std::isfinite(s.normal_offset) && s.normal_offset >= 0.))
-    return "normal_offset must be zero or positive and finite";
-  if (!positive(s.hpr_radius_exponent)) // R > max |q| (Katz et al.): else far points flip through the viewpoint
-    return "hpr_radius_exponent must be positive and finite";
+  if (!(s.normal_offset >= 0. && s.normal_offset <= maximum_normal_offset))
+    return "normal_offset must be zero or positive, at most 1e50";
+  // R > max |q| (Katz et al.): else far points flip through the viewpoint.
+  if (!(s.hpr_radius_exponent > 0. && s.hpr_radius_exponent <= maximum_hpr_radius_exponent))
+    return "hpr_radius_exponent must be positive, at most 100";
   for (const std::array<double, 3>& v : s.viewpoints)
     if (!is_finite(v))
       return "a viewpoint has a non-finite coordinate";

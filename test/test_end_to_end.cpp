@@ -343,6 +343,19 @@ ground_truth::Sample noisy_mesh_sample(const char* name, std::size_t n, double n
   return s;
 }
 
+/// On 30,000 points of `name` moved by `noise`, the consistent share is at least `at_least` and at most
+/// half a point below mst_orient_normals' on the same normals.
+void expect_consistent_as_with_mst(const char* name, double noise, double at_least)
+{
+  std::vector<Vector_3> normals;
+  const ground_truth::Sample s = noisy_mesh_sample(name, 30000, noise, normals);
+  const double ours =
+    ground_truth::consistent_share(orienters::contraction_visibility(s.points, normals), s.true_normals);
+  const double mst = ground_truth::consistent_share(orienters::mst(s.points, normals, 18), s.true_normals);
+  EXPECT_GE(ours, at_least) << name;
+  EXPECT_GE(ours, mst - 0.005) << name;
+}
+
 } // namespace
 
 TEST(OpenMeshes, NoisySheetsComeOutConsistentAsWithMst)
@@ -351,15 +364,16 @@ TEST(OpenMeshes, NoisySheetsComeOutConsistentAsWithMst)
   // sheets are found open through their points' neighbourhoods (open_pieces.h).
   // Before, they came out in patches: 63 % and 63 % consistent.
   for (const char* name : {"fold", "negative"})
-  {
-    std::vector<Vector_3> normals;
-    const ground_truth::Sample s = noisy_mesh_sample(name, 30000, 0.005, normals);
-    const double ours =
-      ground_truth::consistent_share(orienters::contraction_visibility(s.points, normals), s.true_normals);
-    const double mst = ground_truth::consistent_share(orienters::mst(s.points, normals, 18), s.true_normals);
-    EXPECT_GE(ours, 0.98) << name;
-    EXPECT_GE(ours, mst - 0.005) << name;
-  }
+    expect_consistent_as_with_mst(name, 0.005, 0.98);
+}
+
+TEST(OpenMeshes, NoisyPlanesComeOutOnOneSideAsWithMst)
+{
+  // At 1 % noise a plane is a layer each view sees on its near face only: it reads as closed (0.195-0.198 of
+  // its sightings from behind) and came out split into its top and bottom, 50 % consistent. Read as open too,
+  // it keeps that reading, whose reliable edges disagree less (open_pieces.h).
+  for (const char* name : {"triangular_hole", "degtri_sliding"})
+    expect_consistent_as_with_mst(name, 0.01, 0.9);
 }
 
 TEST(OpenMeshes, AThinClosedPartSampledSparselyIsNotTakenForASheet)

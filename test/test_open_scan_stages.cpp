@@ -1,8 +1,9 @@
 // Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The stages for open scans, each on its own on analytic shapes: the facing
-// votes of scanner positions and sensors, and the pieces the viewcube sees
-// from both sides (test_visibility_stages.cpp has the stages before them).
+// votes of scanner positions and sensors, the pieces the viewcube sees from
+// both sides and the choice between their two readings
+// (test_visibility_stages.cpp has the stages before them).
 
 #include "shapes.h"
 
@@ -93,7 +94,8 @@ std::vector<char> open_pieces_of(const std::vector<Point>& points, const std::ve
   EXPECT_TRUE(internal::visibility_votes<CGAL::Sequential_tag>(
     points, points, viewpoints, 1., 1., [](std::size_t) { return true; }, votes, {}, nullptr,
     [&](std::size_t view, const std::vector<char>& visible) { sides.add_view(view, visible); }));
-  const std::vector<char> open = sides.open_pieces(internal::open_piece_two_sided_share);
+  const std::vector<char> open =
+    internal::pieces_above(sides.two_sided_shares(), internal::open_piece_two_sided_share);
   if (upper_side_votes)
   {
     upper_side_votes->assign(points.size(), 0.);
@@ -167,4 +169,23 @@ TEST(OpenPieces, TheNeighboursCentroidsTurnAnOpenPieceToItsConvexSide)
   internal::turn_to_convex_side(cap.points, centroids, std::vector<std::size_t>(cap.points.size(), 0), {1},
                                 oriented);
   EXPECT_EQ(oriented, cap.true_normals);
+}
+
+TEST(OpenPieces, APieceReadBothWaysKeepsTheReadingOfFewerDisagreements)
+{
+  EXPECT_EQ(internal::pieces_above({0.1, 0.15, 0.2}, internal::open_piece_candidate_share),
+            (std::vector<char>{0, 0, 1}));
+  // Three pieces of two points, each joined by a reliable edge; the candidate agrees on each, the result on none.
+  const std::vector<std::pair<std::size_t, std::size_t> > edges{{0, 1}, {2, 3}, {4, 5}};
+  const std::vector<std::size_t> component{0, 0, 1, 1, 2, 2};
+  const Vector up(0, 0, 1);
+  const std::vector<Vector> candidate(6, up);
+  std::vector<Vector> oriented{up, -up, up, -up, up, up};
+  internal::keep_fewer_disagreements(edges, component, {1, 0, 1}, candidate, oriented);
+  EXPECT_EQ(oriented, (std::vector<Vector>{up, up, up, -up, up, up}))
+    << "the flagged piece that disagrees takes the candidate, the piece not flagged keeps its result";
+  const std::vector<Vector> flipped(6, -up);
+  internal::keep_fewer_disagreements(edges, component, {1, 1, 1}, flipped, oriented);
+  EXPECT_EQ(oriented, (std::vector<Vector>{up, up, -up, -up, up, up}))
+    << "as many disagreements (none) keep the result";
 }

@@ -71,6 +71,22 @@ inline std::vector<std::size_t> disagreements(const std::vector<std::pair<std::s
   return count;
 }
 
+/// On the components flagged in `candidates`, `oriented` takes `candidate`
+/// where it disagrees on fewer reliable edges.
+inline void keep_fewer_disagreements(const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                                     const std::vector<std::size_t>& component, const std::vector<char>& candidates,
+                                     const std::vector<Vector>& candidate, std::vector<Vector>& oriented)
+{
+  const std::vector<std::size_t> of_candidate = disagreements(edges, candidate, component, candidates.size());
+  const std::vector<std::size_t> of_oriented = disagreements(edges, oriented, component, candidates.size());
+  for (std::size_t i = 0; i < oriented.size(); ++i)
+  {
+    const std::size_t c = component[i];
+    if (candidates[c] && of_candidate[c] < of_oriented[c])
+      oriented[i] = candidate[i];
+  }
+}
+
 /// Adds to `count` the points of each component whose orientation in
 /// `oriented` contradicts the side a vote gives them (facing votes, or the
 /// side votes of visibility_voting.h): `side[i]` > 0 for the side of the

@@ -32,6 +32,7 @@
 
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -151,10 +152,9 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     return false;
   // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
   const double facing_weight = double(viewpoints.size()) * sample_share;
-  const std::vector<char> open =
-    sides_seen
-      ? sides_seen->open_pieces(contract ? open_piece_two_sided_share : open_piece_two_sided_share_of_normal_ends)
-      : std::vector<char>();
+  const std::vector<double> two_sided_shares = sides_seen ? sides_seen->two_sided_shares() : std::vector<double>();
+  const std::vector<char> open = pieces_above(
+    two_sided_shares, contract ? open_piece_two_sided_share : open_piece_two_sided_share_of_normal_ends);
   // The side the facing votes alone give each point (scanners, sensors, the upper views of an open
   // piece): added to the paper's votes, or replacing them on an open piece, and a result against it
   // counts as a disagreement (consistency_selection.h).
@@ -162,13 +162,14 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   add_facing_votes(sensor_side, facing, 1., facing_side_of_point);
   if (!open.empty())
     sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
-  const auto with_facing = [&](const std::vector<int>& view_votes) {
+  const auto with_facing = [&](const std::vector<int>& view_votes, const std::vector<char>& open_pieces,
+                               const std::vector<double>& facing_side) {
     std::vector<double> side = side_votes(input_normals, outer, inner, view_votes);
     for (std::size_t i = 0; i < side.size(); ++i)
-      side[i] = (open.empty() || !open[component[i]] ? side[i] : 0.) + facing_weight * facing_side_of_point[i];
+      side[i] = (open_pieces.empty() || !open_pieces[component[i]] ? side[i] : 0.) + facing_weight * facing_side[i];
     return side;
   };
-  const std::vector<double> side = with_facing(votes);
+  const std::vector<double> side = with_facing(votes, open, facing_side_of_point);
   if (settings.observe)
     settings.observe("voted", points, orient_by_side_votes(input_normals, side));
 
@@ -178,8 +179,14 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const Smoothing_domain domain{neighborhoods.graph, component,     number_of_components,
                                 must_agree,          input_normals, facing_side_of_point};
   const std::vector<double>& scales = settings.confidence_weight_scales;
+  // Pieces read as closed that may be sheets under noise are also read as open (open_pieces.h).
+  std::vector<char> maybe_open = pieces_above(two_sided_shares, open_piece_candidate_share);
+  for (std::size_t c = 0; c < maybe_open.size(); ++c)
+    maybe_open[c] = maybe_open[c] && !open[c];
+  const bool read_both_ways = std::find(maybe_open.begin(), maybe_open.end(), 1) != maybe_open.end();
   // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
-  const std::size_t steps = scales.size() * (check_undecided ? 3 : 1) + (check_undecided ? 1 : 0);
+  const std::size_t steps =
+    scales.size() * (1 + (read_both_ways ? 1 : 0) + (check_undecided ? 2 : 0)) + (check_undecided ? 1 : 0);
   std::size_t steps_done = 0;
   const auto step_done = [&] {
     return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
@@ -189,17 +196,32 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
         solver, domain, side, 1. / sample_share, scales, scale_done,
         [&](const std::vector<Vector>& n) { report("first smoothing", points, n); }, oriented))
     return false;
+  const std::vector<Point> toward_concave =
+    open.empty() || contract ? std::vector<Point>() : neighbour_centroids(neighborhoods.graph, points);
   if (!open.empty())
-    turn_to_convex_side(points, contract ? inner : neighbour_centroids(neighborhoods.graph, points), component, open,
-                        oriented);
+    turn_to_convex_side(points, contract ? inner : toward_concave, component, open, oriented);
+  // Each piece read both ways keeps the reading on which fewer reliable edges disagree.
+  if (read_both_ways)
+  {
+    std::vector<double> facing_if_open(facing_side_of_point);
+    sides_seen->vote_from_upper_side(maybe_open, 1., facing_if_open);
+    const Smoothing_domain domain_if_open{neighborhoods.graph, component,     number_of_components,
+                                          must_agree,          input_normals, facing_if_open};
+    std::vector<Vector> oriented_if_open;
+    if (!smooth_votes(solver, domain_if_open, with_facing(votes, maybe_open, facing_if_open), 1. / sample_share,
+                      scales, scale_done, nullptr, oriented_if_open))
+      return false;
+    turn_to_convex_side(points, contract ? inner : toward_concave, component, maybe_open, oriented_if_open);
+    keep_fewer_disagreements(must_agree, component, maybe_open, oriented_if_open, oriented);
+  }
 
   // Optional: pieces on which the two viewpoint groups disagree are propagated.
   if (check_undecided && group_votes.size() == 2)
   {
     std::array<std::vector<Vector>, 2> group_oriented;
     for (std::size_t g = 0; g < 2; ++g)
-      if (!smooth_votes(solver, domain, with_facing(group_votes[g]), 1. / sample_share, scales, scale_done, nullptr,
-                        group_oriented[g]))
+      if (!smooth_votes(solver, domain, with_facing(group_votes[g], open, facing_side_of_point), 1. / sample_share,
+                        scales, scale_done, nullptr, group_oriented[g]))
         return false;
     const std::vector<double> agreement =
       agreement_per_piece(group_oriented[0], group_oriented[1], component, number_of_components);

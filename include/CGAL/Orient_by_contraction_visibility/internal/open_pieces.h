@@ -46,6 +46,23 @@ namespace internal {
 constexpr double open_piece_two_sided_share = 0.22;
 constexpr double open_piece_two_sided_share_of_normal_ends = 0.2;
 
+/// A piece read as closed but seen from behind in more than this share of
+/// its sightings is also read as open, and keeps the reading whose reliable
+/// edges disagree less (consistency_selection.h): under noise a sheet is a
+/// layer that each view sees on its near face only, and reads 0.19-0.21 at
+/// 1 % noise, while closed shapes read at most 0.08 clean, 0.14 at 1 % and
+/// 0.17 at 3 % noise (doc/tuning.md, "Pieces read both ways").
+constexpr double open_piece_candidate_share = 0.15;
+
+/// The pieces whose share (Sides_seen::two_sided_shares()) is above `threshold`.
+inline std::vector<char> pieces_above(const std::vector<double>& shares, double threshold)
+{
+  std::vector<char> above(shares.size());
+  for (std::size_t c = 0; c < shares.size(); ++c)
+    above[c] = shares[c] > threshold;
+  return above;
+}
+
 /// Views closer than this cosine to a point's tangent plane see it at a
 /// grazing angle and tell neither side.
 constexpr double grazing_cosine = 0.2;
@@ -102,9 +119,9 @@ public:
         m_seen_by[i] |= bit;
   }
 
-  /// The pieces seen from both sides in more than `two_sided_share` of
-  /// their sightings, once every view is added.
-  std::vector<char> open_pieces(double two_sided_share)
+  /// The share of each piece's sightings that see it from behind (each
+  /// point counting its smaller side), once every view is added; call once.
+  std::vector<double> two_sided_shares()
   {
     count_sides();
     const std::size_t number_of_components = m_centroid.size();
@@ -115,15 +132,16 @@ public:
       behind[m_component[i]] += double((std::min)(sides.front[i], sides.back[i]));
       seen[m_component[i]] += double(sides.sightings(i));
     }
-    std::vector<char> open(number_of_components, 0);
+    std::vector<double> share(number_of_components, 0.);
     for (std::size_t c = 0; c < number_of_components; ++c)
-      open[c] = behind[c] > two_sided_share * seen[c];
-    return open;
+      if (seen[c] > 0.)
+        share[c] = behind[c] / seen[c];
+    return share;
   }
 
-  /// On the points of the pieces that open_pieces() found open, `weight`
-  /// times the facing votes of the views on the piece's upper side replace
-  /// the side votes.
+  /// On the points of the pieces flagged in `open`, `weight` times the
+  /// facing votes of the views on the piece's upper side replace the side
+  /// votes.
   void vote_from_upper_side(const std::vector<char>& open, double weight, std::vector<double>& side) const
   {
     for (std::size_t i = 0; i < side.size(); ++i)

@@ -72,7 +72,7 @@ inline std::vector<std::size_t> disagreements(const std::vector<std::pair<std::s
 }
 
 /// On the components flagged in `candidates`, `oriented` takes `candidate`
-/// where it disagrees on fewer reliable edges.
+/// where `candidate` disagrees on fewer of the reliable `edges` than it.
 inline void keep_fewer_disagreements(const std::vector<std::pair<std::size_t, std::size_t> >& edges,
                                      const std::vector<std::size_t>& component, const std::vector<char>& candidates,
                                      const std::vector<Vector>& candidate, std::vector<Vector>& oriented)

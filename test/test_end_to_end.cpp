@@ -367,12 +367,13 @@ TEST(OpenMeshes, NoisySheetsComeOutConsistentAsWithMst)
     expect_consistent_as_with_mst(name, 0.005, 0.98);
 }
 
-TEST(OpenMeshes, NoisyPlanesComeOutOnOneSideAsWithMst)
+TEST(OpenMeshes, NoisySheetsReadBothWaysComeOutAsWithMst)
 {
-  // At 1 % noise a plane is a layer each view sees on its near face only: it reads as closed (0.195-0.198 of
-  // its sightings from behind) and came out split into its top and bottom, 50 % consistent. Read as open too,
-  // it keeps that reading, whose reliable edges disagree less (open_pieces.h).
-  for (const char* name : {"triangular_hole", "degtri_sliding"})
+  // At 1 % noise a sheet is a layer each view sees on its near face only. The planes triangular_hole and
+  // degtri_sliding read as closed (0.195-0.198 of their sightings from behind) and came out split into the top
+  // and the bottom of their layer, 50 % consistent; patch-01 reads as open (0.225) and came out 55 %. Read both
+  // ways, each keeps the reading whose reliable edges disagree less (open_pieces.h).
+  for (const char* name : {"triangular_hole", "degtri_sliding", "patch-01"})
     expect_consistent_as_with_mst(name, 0.01, 0.9);
 }
 

@@ -158,10 +158,14 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // The side the facing votes alone give each point (scanners, sensors, the upper views of an open
   // piece): added to the paper's votes, or replacing them on an open piece, and a result against it
   // counts as a disagreement (consistency_selection.h).
-  std::vector<double> facing_side_of_point(points.size(), 0.);
-  add_facing_votes(sensor_side, facing, 1., facing_side_of_point);
-  if (!open.empty())
-    sides_seen->vote_from_upper_side(open, 1., facing_side_of_point);
+  const auto facing_sides = [&](const std::vector<char>& open_pieces) {
+    std::vector<double> facing_side(points.size(), 0.);
+    add_facing_votes(sensor_side, facing, 1., facing_side);
+    if (!open_pieces.empty())
+      sides_seen->vote_from_upper_side(open_pieces, 1., facing_side);
+    return facing_side;
+  };
+  const std::vector<double> facing_side_of_point = facing_sides(open);
   const auto with_facing = [&](const std::vector<int>& view_votes, const std::vector<char>& open_pieces,
                                const std::vector<double>& facing_side) {
     std::vector<double> side = side_votes(input_normals, outer, inner, view_votes);
@@ -179,11 +183,13 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const Smoothing_domain domain{neighborhoods.graph, component,     number_of_components,
                                 must_agree,          input_normals, facing_side_of_point};
   const std::vector<double>& scales = settings.confidence_weight_scales;
-  // Pieces read as closed that may be sheets under noise are also read as open (open_pieces.h).
-  std::vector<char> maybe_open = pieces_above(two_sided_shares, open_piece_candidate_share);
-  for (std::size_t c = 0; c < maybe_open.size(); ++c)
-    maybe_open[c] = maybe_open[c] && !open[c];
-  const bool read_both_ways = std::find(maybe_open.begin(), maybe_open.end(), 1) != maybe_open.end();
+  // Pieces that may be either a closed surface or a sheet under noise are read both ways (open_pieces.h).
+  const std::vector<char> read_both_ways_pieces = pieces_above(two_sided_shares, open_piece_candidate_share);
+  std::vector<char> open_if_read_again(open);
+  for (std::size_t c = 0; c < open_if_read_again.size(); ++c)
+    open_if_read_again[c] = read_both_ways_pieces[c] ? !open[c] : open[c];
+  const bool read_both_ways =
+    std::find(read_both_ways_pieces.begin(), read_both_ways_pieces.end(), 1) != read_both_ways_pieces.end();
   // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
   const std::size_t steps =
     scales.size() * (1 + (read_both_ways ? 1 : 0) + (check_undecided ? 2 : 0)) + (check_undecided ? 1 : 0);
@@ -203,16 +209,15 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // Each piece read both ways keeps the reading on which fewer reliable edges disagree.
   if (read_both_ways)
   {
-    std::vector<double> facing_if_open(facing_side_of_point);
-    sides_seen->vote_from_upper_side(maybe_open, 1., facing_if_open);
-    const Smoothing_domain domain_if_open{neighborhoods.graph, component,     number_of_components,
-                                          must_agree,          input_normals, facing_if_open};
-    std::vector<Vector> oriented_if_open;
-    if (!smooth_votes(solver, domain_if_open, with_facing(votes, maybe_open, facing_if_open), 1. / sample_share,
-                      scales, scale_done, nullptr, oriented_if_open))
+    const std::vector<double> facing_if_read_again = facing_sides(open_if_read_again);
+    const Smoothing_domain domain_if_read_again{neighborhoods.graph, component,     number_of_components,
+                                                must_agree,          input_normals, facing_if_read_again};
+    std::vector<Vector> read_again;
+    if (!smooth_votes(solver, domain_if_read_again, with_facing(votes, open_if_read_again, facing_if_read_again),
+                      1. / sample_share, scales, scale_done, nullptr, read_again))
       return false;
-    turn_to_convex_side(points, contract ? inner : toward_concave, component, maybe_open, oriented_if_open);
-    keep_fewer_disagreements(must_agree, component, maybe_open, oriented_if_open, oriented);
+    turn_to_convex_side(points, contract ? inner : toward_concave, component, open_if_read_again, read_again);
+    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, oriented);
   }
 
   // Optional: pieces on which the two viewpoint groups disagree are propagated.

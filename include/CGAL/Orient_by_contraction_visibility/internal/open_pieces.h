@@ -46,13 +46,15 @@ namespace internal {
 constexpr double open_piece_two_sided_share = 0.22;
 constexpr double open_piece_two_sided_share_of_normal_ends = 0.2;
 
-/// A piece read as closed but seen from behind in more than this share of
-/// its sightings is also read as open, and keeps the reading whose reliable
-/// edges disagree less (consistency_selection.h): under noise a sheet is a
-/// layer that each view sees on its near face only. At 30K points, sheets
-/// read 0.19-0.21 at 1 % noise, closed shapes at most 0.08 clean, 0.14 at
-/// 1 % and 0.17 at 3 %; at 3,000 points and 1 %, up to 0.24 (doc/tuning.md,
-/// "Pieces read both ways").
+/// A piece seen from behind in more than this share of its sightings is
+/// read both ways, as closed and as open, and keeps the reading whose
+/// reliable edges disagree less (consistency_selection.h); as many
+/// disagreements keep the reading of the threshold above. Under noise a
+/// sheet is a layer that each view sees on its near face only: at 30K points
+/// and 1 % noise sheets read 0.19-0.30, closed shapes at most 0.14 (0.08
+/// clean, 0.17 at 3 %; at 3,000 points and 1 %, up to 0.24), and either
+/// reading can split a piece into the two faces of its layer
+/// (doc/tuning.md, "Pieces read both ways").
 constexpr double open_piece_candidate_share = 0.15;
 
 /// The pieces whose share (Sides_seen::two_sided_shares()) is above `threshold`.

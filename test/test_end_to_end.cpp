@@ -377,6 +377,15 @@ TEST(OpenMeshes, NoisySheetsReadBothWaysComeOutAsWithMst)
     expect_consistent_as_with_mst(name, 0.01, 0.9);
 }
 
+TEST(OpenMeshes, NoisySheetsThatBothReadingsLeaveInPatchesComeOutAsWithMst)
+{
+  // At 1 % noise both readings left three_peaks, patch-30 and nefertiti in patches: 79.33, 92.63 and 93.45 %
+  // consistent on these samples, against 97.90, 98.24 and 96.47 % with mst_orient_normals. A spanning tree that
+  // disagrees on 80 times fewer of their reliable edges replaces the reading (undecided_pieces.h).
+  for (const char* name : {"three_peaks", "patch-30", "nefertiti"})
+    expect_consistent_as_with_mst(name, 0.01, 0.95);
+}
+
 TEST(OpenMeshes, AThinClosedPartSampledSparselyIsNotTakenForASheet)
 {
   // The blade's two faces are a few graph edges apart at 4,000 points: seen

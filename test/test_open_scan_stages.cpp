@@ -181,11 +181,26 @@ TEST(OpenPieces, APieceReadBothWaysKeepsTheReadingOfFewerDisagreements)
   const Vector up(0, 0, 1);
   const std::vector<Vector> candidate(6, up);
   std::vector<Vector> oriented{up, -up, up, -up, up, up};
-  internal::keep_fewer_disagreements(edges, component, {1, 0, 1}, candidate, oriented);
+  internal::keep_fewer_disagreements(edges, component, {1, 0, 1}, candidate, 1., oriented);
   EXPECT_EQ(oriented, (std::vector<Vector>{up, up, up, -up, up, up}))
     << "the flagged piece that disagrees takes the candidate, the piece not flagged keeps its result";
   const std::vector<Vector> flipped(6, -up);
-  internal::keep_fewer_disagreements(edges, component, {1, 1, 1}, flipped, oriented);
+  internal::keep_fewer_disagreements(edges, component, {1, 1, 1}, flipped, 1., oriented);
   EXPECT_EQ(oriented, (std::vector<Vector>{up, up, -up, -up, up, up}))
     << "as many disagreements (none) keep the result";
+}
+
+TEST(OpenPieces, ACandidateMustDisagreeFactorTimesLessToBeKept)
+{
+  // One piece: the result disagrees on 80 edges (one edge listed 80 times), the candidate on 1.
+  std::vector<std::pair<std::size_t, std::size_t> > edges(80, {0, 1});
+  edges.emplace_back(2, 3);
+  const std::vector<std::size_t> component(4, 0);
+  const Vector up(0, 0, 1);
+  const std::vector<Vector> result{up, -up, up, up}, candidate{up, up, up, -up};
+  std::vector<Vector> oriented = result;
+  internal::keep_fewer_disagreements(edges, component, {1}, candidate, 80., oriented);
+  EXPECT_EQ(oriented, result) << "80 times 1 is not fewer than 80";
+  internal::keep_fewer_disagreements(edges, component, {1}, candidate, 40., oriented);
+  EXPECT_EQ(oriented, candidate);
 }

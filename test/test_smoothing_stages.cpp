@@ -446,6 +446,40 @@ TEST(UndecidedPieces, AgreementIsCountedPerPiece)
   EXPECT_DOUBLE_EQ(agreement[2], 1.) << "an empty piece agrees";
 }
 
+TEST(UndecidedPieces, APieceLeftInPatchesTakesTheTreeWhereItDisagreesFarLess)
+{
+  // Three flat pieces of 300 points, input normals +z or -z at random. Piece 0 is flagged and
+  // left in two patches (up where x < 0), piece 1 is flagged and consistent, piece 2 is in
+  // patches but not flagged.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1., 1.);
+  std::vector<Point> points;
+  std::vector<Vector> normals, oriented;
+  std::vector<std::size_t> component;
+  for (std::size_t piece = 0; piece < 3; ++piece)
+    for (std::size_t k = 0; k < 300; ++k)
+    {
+      const double x = unit(random), y = unit(random);
+      points.emplace_back(x + 4. * double(piece), y, 0.);
+      normals.emplace_back(0., 0., unit(random) > 0. ? 1. : -1.);
+      oriented.emplace_back(0., 0., piece == 1 || x < 0. ? 1. : -1.);
+      component.push_back(piece);
+    }
+  // Reliable edges: each point to its successor in its piece.
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+    if (component[i] == component[i + 1])
+      edges.emplace_back(i, i + 1);
+  const std::vector<Vector> before = oriented;
+  internal::keep_spanning_tree_where_far_fewer_disagree(points, normals, edges, component, {1, 1, 0}, oriented);
+  const std::vector<std::size_t> left = internal::disagreements(edges, oriented, component, 3);
+  EXPECT_EQ(left[0], 0u) << "the tree orients the piece in patches as one";
+  EXPECT_GT(internal::disagreements(edges, before, component, 3)[0], 100u);
+  EXPECT_EQ(std::vector<Vector>(oriented.begin() + 300, oriented.end()),
+            std::vector<Vector>(before.begin() + 300, before.end()))
+    << "the consistent piece and the piece not flagged keep their orientation";
+}
+
 TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearlyOpposed)
 {
   std::mt19937 random(12);

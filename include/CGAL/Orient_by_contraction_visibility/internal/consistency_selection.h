@@ -72,17 +72,19 @@ inline std::vector<std::size_t> disagreements(const std::vector<std::pair<std::s
 }
 
 /// On the components flagged in `candidates`, `oriented` takes `candidate`
-/// where `candidate` disagrees on fewer of the reliable `edges` than it.
+/// where `factor` times the reliable `edges` on which `candidate` disagrees
+/// are fewer than those on which `oriented` disagrees.
 inline void keep_fewer_disagreements(const std::vector<std::pair<std::size_t, std::size_t> >& edges,
                                      const std::vector<std::size_t>& component, const std::vector<char>& candidates,
-                                     const std::vector<Vector>& candidate, std::vector<Vector>& oriented)
+                                     const std::vector<Vector>& candidate, double factor,
+                                     std::vector<Vector>& oriented)
 {
   const std::vector<std::size_t> of_candidate = disagreements(edges, candidate, component, candidates.size());
   const std::vector<std::size_t> of_oriented = disagreements(edges, oriented, component, candidates.size());
   for (std::size_t i = 0; i < oriented.size(); ++i)
   {
     const std::size_t c = component[i];
-    if (candidates[c] && of_candidate[c] < of_oriented[c])
+    if (candidates[c] && factor * double(of_candidate[c]) < double(of_oriented[c]))
       oriented[i] = candidate[i];
   }
 }

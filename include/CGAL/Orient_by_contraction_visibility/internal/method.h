@@ -206,7 +206,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     open.empty() || contract ? std::vector<Point>() : neighbour_centroids(neighborhoods.graph, points);
   if (!open.empty())
     turn_to_convex_side(points, contract ? inner : toward_concave, component, open, oriented);
-  // Each piece read both ways keeps the reading on which fewer reliable edges disagree.
+  // Each piece read both ways keeps the reading on which fewer reliable edges disagree, or the
+  // orientation of a spanning tree where that leaves far fewer disagreeing.
   if (read_both_ways)
   {
     const std::vector<double> facing_if_read_again = facing_sides(open_if_read_again);
@@ -217,7 +218,9 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
                       1. / sample_share, scales, scale_done, nullptr, read_again))
       return false;
     turn_to_convex_side(points, contract ? inner : toward_concave, component, open_if_read_again, read_again);
-    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, oriented);
+    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, 1., oriented);
+    keep_spanning_tree_where_far_fewer_disagree(points, input_normals, must_agree, component, read_both_ways_pieces,
+                                                oriented);
   }
 
   // Optional: pieces on which the two viewpoint groups disagree are propagated.

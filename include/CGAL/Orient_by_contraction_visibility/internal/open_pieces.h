@@ -49,12 +49,13 @@ constexpr double open_piece_two_sided_share_of_normal_ends = 0.2;
 /// A piece seen from behind in more than this share of its sightings is
 /// read both ways, as closed and as open, and keeps the reading whose
 /// reliable edges disagree less (consistency_selection.h); as many
-/// disagreements keep the reading of the threshold above. Under noise a
-/// sheet is a layer that each view sees on its near face only: at 30K points
-/// and 1 % noise sheets read 0.19-0.30, closed shapes at most 0.14 (0.08
-/// clean, 0.17 at 3 %; at 3,000 points and 1 %, up to 0.24), and either
-/// reading can split a piece into the two faces of its layer
-/// (doc/tuning.md, "Pieces read both ways").
+/// disagreements keep the reading of the threshold above. Where a spanning
+/// tree disagrees on far fewer, its orientation replaces the reading kept
+/// (undecided_pieces.h). Under noise a sheet is a layer that each view sees
+/// on its near face only: at 30K points and 1 % noise sheets read 0.19-0.30,
+/// closed shapes at most 0.14 (0.08 clean, 0.17 at 3 %; at 3,000 points and
+/// 1 %, up to 0.24), and either reading can split a piece into the two faces
+/// of its layer (doc/tuning.md, "Pieces read both ways").
 constexpr double open_piece_candidate_share = 0.15;
 
 /// The pieces whose share (Sides_seen::two_sided_shares()) is above `threshold`.

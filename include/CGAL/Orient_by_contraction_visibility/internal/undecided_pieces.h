@@ -13,16 +13,22 @@
 // oriented by CGAL's minimum spanning tree propagation (mst_orient_normals),
 // which needs no inside. The tree's own sign (its highest point's normal
 // turned up) is kept unless the visibility result clearly says the opposite.
+//
+// The same tree serves, always on, the pieces read both ways (open_pieces.h)
+// that both readings leave in patches: it replaces the reading kept where it
+// disagrees on far fewer reliable edges (consistency_selection.h).
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_UNDECIDED_PIECES_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_UNDECIDED_PIECES_H
 
+#include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
 
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -90,6 +96,37 @@ inline void orient_piece_by_spanning_tree(const std::vector<Point>& points, cons
   const double sign = double(agree) < clearly_opposite_share * double(reached) ? -1. : 1.;
   for (auto p = tree_points.begin(); p != first_unreached; ++p)
     oriented[std::get<2>(*p)] = sign * std::get<1>(*p);
+}
+
+/// A spanning tree's orientation of a piece read both ways (open_pieces.h)
+/// replaces the reading kept where it disagrees on this many times fewer
+/// reliable edges. Under noise both readings can leave a sheet in patches,
+/// one per face of its noise layer, which the tree does not follow. On a
+/// closed shape the tree goes wrong across thin parts and sharp edges, where
+/// few edges are reliable: on CGAL's closed meshes read both ways it
+/// disagreed on 3.5 to 31 times fewer edges than the reading kept (none on
+/// one of them), on the sheets it got right by more, 84 to 609 times fewer
+/// or none (doc/tuning.md, "Sheets in patches").
+constexpr double spanning_tree_disagreement_factor = 80.;
+
+/// On the pieces flagged in `pieces` on which `oriented` leaves some of the
+/// reliable `edges` disagreeing, the orientation of
+/// orient_piece_by_spanning_tree() replaces `oriented` where it disagrees on
+/// spanning_tree_disagreement_factor times fewer of them.
+inline void keep_spanning_tree_where_far_fewer_disagree(
+  const std::vector<Point>& points, const std::vector<Vector>& input_normals,
+  const std::vector<std::pair<std::size_t, std::size_t> >& edges, const std::vector<std::size_t>& component,
+  const std::vector<char>& pieces, std::vector<Vector>& oriented)
+{
+  const std::vector<std::size_t> left = disagreements(edges, oriented, component, pieces.size());
+  std::vector<std::vector<std::size_t> > in_patches(pieces.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (pieces[component[i]] && left[component[i]] > 0)
+      in_patches[component[i]].push_back(i);
+  std::vector<Vector> propagated(oriented);
+  for (const std::vector<std::size_t>& piece : in_patches)
+    orient_piece_by_spanning_tree(points, input_normals, piece, propagated);
+  keep_fewer_disagreements(edges, component, pieces, propagated, spanning_tree_disagreement_factor, oriented);
 }
 
 } // namespace internal

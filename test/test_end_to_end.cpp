@@ -450,6 +450,39 @@ TEST(Callback, ReportsProgressInOrderUpToOne)
   }
 }
 
+namespace {
+
+/// Cancels the orienter at each of its progress calls but the last, on the points and normals given with
+/// `parameters`, and checks that every run returns the range's begin and leaves the normals as they were.
+/// Returns the number of progress calls of a run that is not cancelled.
+template <typename Parameters>
+std::size_t expect_cancelling_at_any_call_leaves_every_normal(const std::vector<Point_3>& points,
+                                                              const std::vector<Vector_3>& normals,
+                                                              const Parameters& parameters)
+{
+  std::size_t total_calls = 0;
+  orienters::contraction_visibility(
+    points, normals, nullptr,
+    parameters.callback(std::function<bool(double)>([&](double) { return ++total_calls, true; })));
+  // The last call reports 1 after everything is written: cancelling there is too late by design.
+  for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
+  {
+    std::vector<orienters::Indexed_point> data = orienters::indexed(points, normals);
+    const std::vector<orienters::Indexed_point> before = data;
+    std::size_t calls = 0;
+    const auto result = CGAL::orient_by_contraction_visibility(
+      data, parameters.point_map(orienters::Point_map())
+              .normal_map(orienters::Normal_map())
+              .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));
+    EXPECT_EQ(result, data.begin()) << cancel_at << " of " << total_calls;
+    EXPECT_EQ(data, before) << cancel_at << " of " << total_calls;
+    EXPECT_EQ(calls, cancel_at);
+  }
+  return total_calls;
+}
+
+} // namespace
+
 TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
 {
   const shapes::Sample s = shapes::sphere(2000, Point_3(0, 0, 0), 1., 11);
@@ -460,28 +493,27 @@ TEST(Callback, CancellingAtAnyCallLeavesEveryNormalAsItWas)
   const std::pair<std::size_t, double> runs[] = {{2000, 0.}, {500, 0.}, {2000, 1.}};
   for (const auto& run : runs)
   {
-    const std::size_t solved = run.first;
-    const auto parameters =
-      CGAL::parameters::maximum_number_of_solved_points(solved).viewpoint_agreement_threshold(run.second);
-    std::size_t total_calls = 0;
-    orienters::contraction_visibility(
-      s.points, normals, nullptr,
-      parameters.callback(std::function<bool(double)>([&](double) { return ++total_calls, true; })));
-    // The last call reports 1 after everything is written: cancelling there is too late by design.
-    for (std::size_t cancel_at = 1; cancel_at < total_calls; ++cancel_at)
-    {
-      std::vector<orienters::Indexed_point> data = orienters::indexed(s.points, normals);
-      const std::vector<orienters::Indexed_point> before = data;
-      std::size_t calls = 0;
-      const auto result = CGAL::orient_by_contraction_visibility(
-        data, parameters.point_map(orienters::Point_map())
-                .normal_map(orienters::Normal_map())
-                .callback(std::function<bool(double)>([&](double) { return ++calls < cancel_at; })));
-      EXPECT_EQ(result, data.begin()) << cancel_at << " of " << total_calls << ", " << solved << " solved";
-      EXPECT_EQ(data, before) << cancel_at;
-      EXPECT_EQ(calls, cancel_at);
-    }
+    SCOPED_TRACE(std::to_string(run.first) + " solved, threshold " + std::to_string(run.second));
+    expect_cancelling_at_any_call_leaves_every_normal(
+      s.points, normals,
+      CGAL::parameters::maximum_number_of_solved_points(run.first).viewpoint_agreement_threshold(run.second));
   }
+}
+
+TEST(Callback, CancellingWhileASheetIsReadBothWaysLeavesEveryNormalAsItWas)
+{
+  // A noisy sheet is read both ways (open_pieces.h): its second smoothing and its spanning tree report
+  // progress, which a closed sphere of as many points does not.
+  std::vector<Vector_3> sheet_normals;
+  const ground_truth::Sample sheet = noisy_mesh_sample("patch-01", 3000, 0.01, sheet_normals);
+  const shapes::Sample sphere = shapes::sphere(3000, Point_3(0, 0, 0), 1., 11);
+  std::size_t sphere_calls = 0;
+  orienters::contraction_visibility(
+    sphere.points, ground_truth::pca_normals(sphere.points, 18), nullptr,
+    CGAL::parameters::callback(std::function<bool(double)>([&](double) { return ++sphere_calls, true; })));
+  EXPECT_GT(expect_cancelling_at_any_call_leaves_every_normal(sheet.points, sheet_normals,
+                                                              CGAL::parameters::default_values()),
+            sphere_calls);
 }
 
 TEST(StageObserver, SeesEveryStageInOrderAndTheOutputIsTheResult)

@@ -190,9 +190,10 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     open_if_read_again[c] = read_both_ways_pieces[c] ? !open[c] : open[c];
   const bool read_both_ways =
     std::find(read_both_ways_pieces.begin(), read_both_ways_pieces.end(), 1) != read_both_ways_pieces.end();
-  // Progress steps: each scale of each smoothed set of votes, then the propagated pieces.
-  const std::size_t steps =
-    scales.size() * (1 + (read_both_ways ? 1 : 0) + (check_undecided ? 2 : 0)) + (check_undecided ? 1 : 0);
+  // Progress steps: each scale of each smoothed set of votes, then the spanning trees of the pieces
+  // read both ways and of the propagated pieces.
+  const std::size_t steps = scales.size() * (1 + (read_both_ways ? 1 : 0) + (check_undecided ? 2 : 0)) +
+                            (read_both_ways ? 1 : 0) + (check_undecided ? 1 : 0);
   std::size_t steps_done = 0;
   const auto step_done = [&] {
     return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
@@ -221,6 +222,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, 1., oriented);
     keep_spanning_tree_where_far_fewer_disagree(points, input_normals, must_agree, component, read_both_ways_pieces,
                                                 oriented);
+    if (!step_done())
+      return false;
   }
 
   // Optional: pieces on which the two viewpoint groups disagree are propagated.

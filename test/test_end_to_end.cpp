@@ -313,6 +313,23 @@ TEST(OpenScans, AnAirborneScanComesOutUpFromItsScannerAboveIt)
   }
 }
 
+TEST(OpenScans, AnAirborneScanComesOutUpWithoutItsScanner)
+{
+  // b9_training.ply with the viewcube: each point of the terrain is seen from one side only (a bump's top
+  // from above, a dip's bottom from below), so its piece never read as open, and the ground came out down:
+  // 37.66 % up with PCA normals. It is much thinner than wide and lies in one layer over its mean plane, so
+  // it is read both ways (open_pieces.h); read open, the upper views' facing votes turn it up. With jet
+  // normals the spanning tree then replaces the reading (91.72 %: doc/tuning.md, "Flat pieces in one layer").
+  CGAL::Point_set_3<Point_3> scan;
+  ASSERT_TRUE(CGAL::IO::read_point_set(std::string(CGAL_DATA_DIR) + "/points_3/b9_training.ply", scan));
+  const std::vector<Point_3> points(scan.points().begin(), scan.points().end());
+  const std::vector<Vector_3> up(points.size(), Vector_3(0, 0, 1));
+  const std::vector<Vector_3> pca = ground_truth::pca_normals(points, 18),
+                              jet = ground_truth::jet_normals(points, 18);
+  EXPECT_GE(ground_truth::outward_share(orienters::contraction_visibility(points, pca), up), 0.95) << "PCA";
+  EXPECT_GE(ground_truth::outward_share(orienters::contraction_visibility(points, jet), up), 0.9) << "jet";
+}
+
 TEST(OpenScans, APlanarCheckerboardComesOutOnOneSide)
 {
   // A regular grid, its normals alternating +z and -z like a checkerboard.
@@ -384,6 +401,13 @@ TEST(OpenMeshes, NoisySheetsThatBothReadingsLeaveInPatchesComeOutAsWithMst)
   // disagrees on 80 times fewer of their reliable edges replaces the reading (undecided_pieces.h).
   for (const char* name : {"three_peaks", "patch-30", "nefertiti"})
     expect_consistent_as_with_mst(name, 0.01, 0.95);
+}
+
+TEST(OpenMeshes, AFlatSheetSeenFromOneSidePerPointComesOutAsWithMst)
+{
+  // polygon_mesh, clean, 30K points: 0.116 of its sightings from behind, below the share that reads a piece
+  // both ways, and it came out in two halves (55.15 % consistent, MST 99.73 %). It is flat and in one layer.
+  expect_consistent_as_with_mst("polygon_mesh", 0., 0.99);
 }
 
 TEST(OpenMeshes, AThinClosedPartSampledSparselyIsNotTakenForASheet)

@@ -190,6 +190,40 @@ TEST(OpenPieces, APieceReadBothWaysKeepsTheReadingOfFewerDisagreements)
     << "as many disagreements (none) keep the result";
 }
 
+TEST(OpenPieces, AFlatPieceInOneLayerIsFoundAndAThinClosedPlateIsNot)
+{
+  // Piece 0: a noisy wavy sheet, flat and in one layer. Piece 1: a closed plate 0.02 thick, flatter
+  // still, whose two faces stand over each other. Piece 2: a sphere, not flat.
+  const shapes::Sample sheet = shapes::wavy_sheet(3000, 0.1, 0.01, 3), plate = shapes::plate(3000, 0.02, 9);
+  const shapes::Sample sphere = shapes::sphere(3000, Point(5, 5, 5), 0.8, 5);
+  const shapes::Sample all = shapes::join(shapes::join(sheet, plate), sphere);
+  std::vector<std::size_t> component(all.points.size(), 0);
+  for (std::size_t i = sheet.points.size(); i < all.points.size(); ++i)
+    component[i] = i < sheet.points.size() + plate.points.size() ? 1 : 2;
+  const std::vector<internal::Piece_plane> planes = internal::piece_planes(all.points, component, 3);
+  ASSERT_EQ(planes.size(), 3u);
+  EXPECT_LT(planes[0].thinness, internal::flat_piece_thinness);
+  EXPECT_LT(planes[1].thinness, planes[0].thinness);
+  EXPECT_GT(planes[2].thinness, 0.9);
+  EXPECT_NEAR(std::abs(planes[1].normal.z()), 1., 1e-6) << "the plate's mean plane is z = 0";
+  const double extent =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(sheet.points, sheet.true_normals, 10).mean_extent;
+  EXPECT_EQ(internal::single_layer_pieces(all.points, component, planes, extent), (std::vector<char>{1, 0, 0}));
+}
+
+TEST(OpenPieces, AFewPointsTellNothingAboutTheirLayers)
+{
+  // 40 points of a plane: fewer cells of enough points than layer_cells_enough.
+  std::vector<Point> points;
+  for (int k = 0; k < 40; ++k)
+    points.emplace_back(0.1 * (k % 8), 0.1 * (k / 8), 0.);
+  const std::vector<std::size_t> component(points.size(), 0);
+  const std::vector<internal::Piece_plane> planes = internal::piece_planes(points, component, 1);
+  EXPECT_EQ(planes[0].thinness, 0.);
+  EXPECT_EQ(internal::single_layer_pieces(points, component, planes, 0.1), std::vector<char>{0});
+  EXPECT_EQ(internal::single_layer_pieces(points, component, planes, 0.), std::vector<char>{0}) << "no extent";
+}
+
 TEST(OpenPieces, ACandidateMustDisagreeFactorTimesLessToBeKept)
 {
   // One piece: the result disagrees on 80 edges (one edge listed 80 times), the candidate on 1.

@@ -150,7 +150,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
       !facing_votes<ConcurrencyTag>(points, input_normals, viewpoints, Defaults::facing_radius_exponent,
                                     views_done_after(viewpoints.size()), facing))
     return false;
-  // A facing vote counts as much as every viewpoint agreeing, each view of a sample as 1 / share views.
+  // A facing vote counts as much as every viewpoint agreeing (an upper view's on an open piece as
+  // open_piece_facing_views), each view of a sample as 1 / share views.
   const double facing_weight = double(viewpoints.size()) * sample_share;
   const std::vector<double> two_sided_shares = sides_seen ? sides_seen->two_sided_shares() : std::vector<double>();
   const std::vector<char> open = pieces_above(
@@ -162,7 +163,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     std::vector<double> facing_side(points.size(), 0.);
     add_facing_votes(sensor_side, facing, 1., facing_side);
     if (!open_pieces.empty())
-      sides_seen->vote_from_upper_side(open_pieces, 1., facing_side);
+      sides_seen->vote_from_upper_side(open_pieces, open_piece_facing_views / double(viewpoints.size()),
+                                       facing_side);
     return facing_side;
   };
   const std::vector<double> facing_side_of_point = facing_sides(open);
@@ -183,8 +185,16 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const Smoothing_domain domain{neighborhoods.graph, component,     number_of_components,
                                 must_agree,          input_normals, facing_side_of_point};
   const std::vector<double>& scales = settings.confidence_weight_scales;
-  // Pieces that may be either a closed surface or a sheet under noise are read both ways (open_pieces.h).
-  const std::vector<char> read_both_ways_pieces = pieces_above(two_sided_shares, open_piece_candidate_share);
+  // Pieces that may be either a closed surface or a sheet under noise, and flat pieces in a single
+  // layer (a terrain, a facade: seen from one side per point), are read both ways (open_pieces.h).
+  std::vector<char> read_both_ways_pieces = pieces_above(two_sided_shares, open_piece_candidate_share);
+  if (sides_seen)
+  {
+    const std::vector<char> single_layer =
+      single_layer_pieces(points, component, sides_seen->planes(), neighborhoods.mean_extent);
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      read_both_ways_pieces[c] = read_both_ways_pieces[c] || single_layer[c];
+  }
   std::vector<char> open_if_read_again(open);
   for (std::size_t c = 0; c < open_if_read_again.size(); ++c)
     open_if_read_again[c] = read_both_ways_pieces[c] ? !open[c] : open[c];

@@ -29,8 +29,10 @@
 
 #include <CGAL/assertions.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -90,6 +92,147 @@ constexpr double neighbourhood_grazing_cosine = 0.7;
 /// faces is turned around.
 constexpr double concave_share = 0.1;
 
+/// The least-squares plane of a piece: its centroid, its normal (turned to
+/// +z, then +y, then +x on a tie), two directions spanning it, and how thin
+/// the piece is across it: sqrt(smallest / middle eigenvalue of the
+/// covariance of its points), 0 for a plane, 1 where no direction is thinner.
+struct Piece_plane
+{
+  Point centroid = CGAL::ORIGIN;
+  Vector normal = Vector(0., 0., 1.), first = Vector(1., 0., 0.), second = Vector(0., 1., 0.);
+  double thinness = 1.;
+};
+
+/// The least-squares plane of each piece of `component`.
+inline std::vector<Piece_plane> piece_planes(const std::vector<Point>& points,
+                                             const std::vector<std::size_t>& component,
+                                             std::size_t number_of_components)
+{
+  std::vector<Eigen::Vector3d> sum(number_of_components, Eigen::Vector3d::Zero());
+  std::vector<double> count(number_of_components, 0.);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    sum[component[i]] += Eigen::Vector3d(points[i].x(), points[i].y(), points[i].z());
+    count[component[i]] += 1.;
+  }
+  std::vector<Eigen::Matrix3d> covariance(number_of_components, Eigen::Matrix3d::Zero());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const std::size_t c = component[i];
+    const Eigen::Vector3d d = Eigen::Vector3d(points[i].x(), points[i].y(), points[i].z()) - sum[c] / count[c];
+    covariance[c] += d * d.transpose();
+  }
+  const auto vector = [](const Eigen::Vector3d& v) { return Vector(v.x(), v.y(), v.z()); };
+  std::vector<Piece_plane> planes(number_of_components);
+  for (std::size_t c = 0; c < number_of_components; ++c)
+  {
+    Piece_plane& plane = planes[c];
+    const Eigen::Vector3d centroid = count[c] > 0. ? Eigen::Vector3d(sum[c] / count[c]) : Eigen::Vector3d::Zero();
+    plane.centroid = Point(centroid.x(), centroid.y(), centroid.z());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance[c]);
+    Eigen::Vector3d normal = eigen.eigenvectors().col(0);
+    for (int axis = 2; axis >= 0; --axis)
+      if (normal[axis] != 0.)
+      {
+        if (normal[axis] < 0.)
+          normal = -normal;
+        break;
+      }
+    plane.normal = vector(normal);
+    plane.first = vector(eigen.eigenvectors().col(1));
+    plane.second = vector(eigen.eigenvectors().col(2));
+    const double smallest = (std::max)(0., eigen.eigenvalues()[0]), middle = eigen.eigenvalues()[1];
+    if (middle > 0.)
+      plane.thinness = std::sqrt(smallest / middle);
+  }
+  return planes;
+}
+
+/// A piece thinner than this across its mean plane (Piece_plane::thinness)
+/// and lying in a single layer over it (single_layer_pieces()) is read both
+/// ways. The flattest closed meshes of CGAL's data are 0.25-0.34 (`knot2`,
+/// `turbine`, `cactus`, `man`), CGAL's airborne `b9_training.ply` 0.23, flat
+/// sheets under noise 0.01-0.3 (doc/tuning.md, "Flat pieces in one layer").
+constexpr double flat_piece_thinness = 0.3;
+
+/// Over the mean plane of a flat piece, the cells (squares of this many mean
+/// neighbour distances) of at least `layer_cell_points` points are split at
+/// the largest gap between their heights that leaves two on either side; a
+/// cell holds two layers when that gap is `layer_gap_ratio` times the mean of
+/// the others. A closed shape crosses every column over its plane twice, so
+/// most of its cells hold two layers (0.33-0.97 on CGAL's flattest closed
+/// meshes, clean to 3 % noise, 30K and 3K points); a sheet seen from one side,
+/// one: its cells hold two where roofs meet the ground or trees stand over it
+/// (0.28 on `b9_training.ply`), and under noise (0.10-0.29).
+constexpr double layer_cell_size = 2.;
+constexpr std::size_t layer_cell_points = 6;
+constexpr double layer_gap_ratio = 5.;
+constexpr double single_layer_share = 0.3;
+/// Fewer cells than this tell nothing about a piece's layers.
+constexpr std::size_t layer_cells_enough = 10;
+
+/// The flat pieces (thinner than flat_piece_thinness) of which fewer than
+/// `single_layer_share` of the cells hold two layers over the mean plane;
+/// `extent` is the mean distance to the neighbours. A gap below a millionth
+/// of a cell is the rounding of a plane's heights, no layer.
+inline std::vector<char> single_layer_pieces(const std::vector<Point>& points,
+                                             const std::vector<std::size_t>& component,
+                                             const std::vector<Piece_plane>& planes, double extent)
+{
+  const std::size_t number_of_components = planes.size();
+  std::vector<char> single(number_of_components, 0);
+  const double cell = layer_cell_size * extent;
+  if (!(cell > 0.) || !std::isfinite(cell))
+    return single;
+  // Each point of a flat piece in its cell: (piece, cell row, cell column, height).
+  typedef std::tuple<std::size_t, long, long, double> Cell_height;
+  std::vector<Cell_height> heights;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Piece_plane& plane = planes[component[i]];
+    if (!(plane.thinness < flat_piece_thinness))
+      continue;
+    const Vector d = points[i] - plane.centroid;
+    heights.emplace_back(component[i], long(std::floor(d * plane.first / cell)),
+                         long(std::floor(d * plane.second / cell)), d * plane.normal);
+  }
+  std::sort(heights.begin(), heights.end());
+  std::vector<std::size_t> cells(number_of_components, 0), two_layers(number_of_components, 0);
+  for (std::size_t first = 0; first < heights.size();)
+  {
+    std::size_t last = first + 1;
+    while (last < heights.size() && std::get<0>(heights[last]) == std::get<0>(heights[first]) &&
+           std::get<1>(heights[last]) == std::get<1>(heights[first]) &&
+           std::get<2>(heights[last]) == std::get<2>(heights[first]))
+      ++last;
+    const std::size_t m = last - first;
+    if (m >= layer_cell_points)
+    {
+      const auto height = [&](std::size_t k) { return std::get<3>(heights[first + k]); };
+      double largest = 0.;
+      for (std::size_t k = 2; k + 1 < m; ++k)
+        largest = (std::max)(largest, height(k) - height(k - 1));
+      const double mean_of_others = (height(m - 1) - height(0) - largest) / double(m - 2);
+      const std::size_t c = std::get<0>(heights[first]);
+      ++cells[c];
+      if (largest > layer_gap_ratio * mean_of_others && largest > 1e-6 * cell)
+        ++two_layers[c];
+    }
+    first = last;
+  }
+  for (std::size_t c = 0; c < number_of_components; ++c)
+    single[c] = cells[c] >= layer_cells_enough && double(two_layers[c]) < single_layer_share * double(cells[c]);
+  return single;
+}
+
+/// On an open piece each upper view's facing vote counts as this many of the
+/// paper's views, where a scanner's counts as all the viewpoints agreeing:
+/// pinned that hard, a point seen at a grazing angle or with a tilted noisy
+/// normal holds its patch against the smoothing (`b9_training.ply` 91.04 %
+/// up with 14, 96.9-98.9 % with 2 to 7; doc/tuning.md, "Flat pieces in one
+/// layer").
+constexpr double open_piece_facing_views = 3.;
+
 /// Records, while the views are voted, which views see each point, then
 /// counts from which side they see it, and the facing votes of the views on
 /// the upper side of each piece.
@@ -106,10 +249,9 @@ public:
              const std::vector<Point>& viewpoints)
     : m_points(points), m_normals(normals), m_graph(graph), m_component(component), m_viewpoints(viewpoints),
       m_seen_by(points.size(), 0), m_directly(points.size()), m_around(points.size()),
-      m_upper_facing(points.size(), 0)
+      m_upper_facing(points.size(), 0), m_planes(piece_planes(points, component, number_of_components))
   {
     CGAL_precondition(viewpoints.size() <= maximum_number_of_views);
-    mean_planes(number_of_components);
   }
 
   /// One view's visibility of the two images of the points (as
@@ -128,7 +270,7 @@ public:
   std::vector<double> two_sided_shares()
   {
     count_sides();
-    const std::size_t number_of_components = m_centroid.size();
+    const std::size_t number_of_components = m_planes.size();
     std::vector<double> behind(number_of_components, 0.), seen(number_of_components, 0.);
     for (std::size_t i = 0; i < m_points.size(); ++i)
     {
@@ -142,6 +284,9 @@ public:
         share[c] = behind[c] / seen[c];
     return share;
   }
+
+  /// The least-squares plane of each piece.
+  const std::vector<Piece_plane>& planes() const { return m_planes; }
 
   /// On the points of the pieces flagged in `open`, `weight` times the
   /// facing votes of the views on the piece's upper side replace the side
@@ -186,10 +331,10 @@ private:
       }
       around.swap(grown);
     }
-    std::vector<View_set> upper_views(m_centroid.size(), 0);
-    for (std::size_t c = 0; c < m_centroid.size(); ++c)
+    std::vector<View_set> upper_views(m_planes.size(), 0);
+    for (std::size_t c = 0; c < m_planes.size(); ++c)
       for (std::size_t view = 0; view < m_viewpoints.size(); ++view)
-        if (m_plane_normal[c] * (m_viewpoints[view] - m_centroid[c]) > 0.)
+        if (m_planes[c].normal * (m_viewpoints[view] - m_planes[c].centroid) > 0.)
           upper_views[c] |= View_set(1) << view;
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t view = 0; view < m_viewpoints.size(); ++view)
@@ -208,41 +353,6 @@ private:
       }
   }
 
-  /// Centroid and normal of the least-squares plane of each piece, the normal
-  /// turned to +z (then +y, then +x on a tie).
-  void mean_planes(std::size_t number_of_components)
-  {
-    std::vector<Eigen::Vector3d> sum(number_of_components, Eigen::Vector3d::Zero());
-    std::vector<double> count(number_of_components, 0.);
-    for (std::size_t i = 0; i < m_points.size(); ++i)
-    {
-      sum[m_component[i]] += Eigen::Vector3d(m_points[i].x(), m_points[i].y(), m_points[i].z());
-      count[m_component[i]] += 1.;
-    }
-    std::vector<Eigen::Matrix3d> covariance(number_of_components, Eigen::Matrix3d::Zero());
-    for (std::size_t i = 0; i < m_points.size(); ++i)
-    {
-      const std::size_t c = m_component[i];
-      const Eigen::Vector3d d =
-        Eigen::Vector3d(m_points[i].x(), m_points[i].y(), m_points[i].z()) - sum[c] / count[c];
-      covariance[c] += d * d.transpose();
-    }
-    for (std::size_t c = 0; c < number_of_components; ++c)
-    {
-      const Eigen::Vector3d centroid = count[c] > 0. ? Eigen::Vector3d(sum[c] / count[c]) : Eigen::Vector3d::Zero();
-      m_centroid.emplace_back(centroid.x(), centroid.y(), centroid.z());
-      Eigen::Vector3d normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance[c]).eigenvectors().col(0);
-      for (int axis = 2; axis >= 0; --axis)
-        if (normal[axis] != 0.)
-        {
-          if (normal[axis] < 0.)
-            normal = -normal;
-          break;
-        }
-      m_plane_normal.emplace_back(normal.x(), normal.y(), normal.z());
-    }
-  }
-
   const std::vector<Point>& m_points;
   const std::vector<Vector>& m_normals;
   const Neighbor_graph& m_graph;
@@ -251,8 +361,7 @@ private:
   std::vector<View_set> m_seen_by; // the views that see each point directly
   Sides m_directly, m_around;
   std::vector<int> m_upper_facing;
-  std::vector<Point> m_centroid;
-  std::vector<Vector> m_plane_normal;
+  std::vector<Piece_plane> m_planes;
 };
 
 /// The centroid of each point's neighbours in `graph` (the point itself

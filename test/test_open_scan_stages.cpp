@@ -222,6 +222,8 @@ TEST(OpenPieces, AFewPointsTellNothingAboutTheirLayers)
   EXPECT_EQ(planes[0].thinness, 0.);
   EXPECT_EQ(internal::single_layer_pieces(points, component, planes, 0.1), std::vector<char>{0});
   EXPECT_EQ(internal::single_layer_pieces(points, component, planes, 0.), std::vector<char>{0}) << "no extent";
+  EXPECT_EQ(internal::single_layer_pieces(points, component, planes, 1e-300), std::vector<char>{0})
+    << "cells far too many to number: a few clamped cells";
 }
 
 TEST(OpenPieces, ACandidateMustDisagreeFactorTimesLessToBeKept)

@@ -184,8 +184,12 @@ inline std::vector<char> single_layer_pieces(const std::vector<Point>& points,
   const double cell = layer_cell_size * extent;
   if (!(cell > 0.) || !std::isfinite(cell))
     return single;
-  // Each point of a flat piece in its cell: (piece, cell row, cell column, height).
+  // Each point of a flat piece in its cell: (piece, cell row, cell column, height); the index of a
+  // cell beyond 1e15 cells (an extent tiny against the piece) is clamped to stay a long.
   typedef std::tuple<std::size_t, long, long, double> Cell_height;
+  const auto cell_index = [cell](double coordinate) {
+    return long((std::max)(-1e15, (std::min)(1e15, std::floor(coordinate / cell))));
+  };
   std::vector<Cell_height> heights;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
@@ -193,8 +197,7 @@ inline std::vector<char> single_layer_pieces(const std::vector<Point>& points,
     if (!(plane.thinness < flat_piece_thinness))
       continue;
     const Vector d = points[i] - plane.centroid;
-    heights.emplace_back(component[i], long(std::floor(d * plane.first / cell)),
-                         long(std::floor(d * plane.second / cell)), d * plane.normal);
+    heights.emplace_back(component[i], cell_index(d * plane.first), cell_index(d * plane.second), d * plane.normal);
   }
   std::sort(heights.begin(), heights.end());
   std::vector<std::size_t> cells(number_of_components, 0), two_layers(number_of_components, 0);

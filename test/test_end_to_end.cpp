@@ -189,8 +189,8 @@ ground_truth::Sample noisy_mesh_sample(const char* name, std::size_t n, double n
 }
 
 /// On 30,000 points of `name` moved by `noise`, the consistent share is at least `at_least` and at most
-/// half a point below mst_orient_normals' on the same normals.
-void expect_consistent_as_with_mst(const char* name, double noise, double at_least)
+/// `below_mst` (half a point) below mst_orient_normals' on the same normals.
+void expect_consistent_as_with_mst(const char* name, double noise, double at_least, double below_mst = 0.005)
 {
   std::vector<Vector_3> normals;
   const ground_truth::Sample s = noisy_mesh_sample(name, 30000, noise, normals);
@@ -198,7 +198,7 @@ void expect_consistent_as_with_mst(const char* name, double noise, double at_lea
     ground_truth::consistent_share(orienters::contraction_visibility(s.points, normals), s.true_normals);
   const double mst = ground_truth::consistent_share(orienters::mst(s.points, normals, 18), s.true_normals);
   EXPECT_GE(ours, at_least) << name;
-  EXPECT_GE(ours, mst - 0.005) << name;
+  EXPECT_GE(ours, mst - below_mst) << name;
 }
 
 } // namespace
@@ -236,6 +236,15 @@ TEST(OpenMeshes, AFlatSheetSeenFromOneSidePerPointComesOutAsWithMst)
   // polygon_mesh, clean, 30K points: 0.116 of its sightings from behind, below the share that reads a piece
   // both ways, and it came out in two halves (55.15 % consistent, MST 99.73 %). It is flat and in one layer.
   expect_consistent_as_with_mst("polygon_mesh", 0., 0.99);
+}
+
+TEST(OpenMeshes, FlatSheetsUnderHeavyNoiseComeOutOnOneSide)
+{
+  // At 3 % noise a sheet's layer is 7 neighbour distances thick. Read as closed, too, the sheets kept the
+  // closed reading, which splits the layer into its top and its bottom: 50 % consistent. A flat piece in one
+  // layer is open (open_pieces.h); its patches stay within a few points of mst_orient_normals'.
+  for (const char* name : {"plane", "fold", "quad"})
+    expect_consistent_as_with_mst(name, 0.03, 0.75, 0.05);
 }
 
 TEST(OpenMeshes, AThinClosedPartSampledSparselyIsNotTakenForASheet)

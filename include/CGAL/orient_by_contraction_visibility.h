@@ -51,11 +51,11 @@ namespace CGAL {
    Given `viewpoints` (scanner positions) or a `viewpoint_map`, the points also
    vote for the side of their normal that faces their scanners. Without them,
    a piece that the viewcube sees from both sides (an open sheet: a one-sided
-   scan) is voted by the viewpoints on the upper side of its mean plane only,
-   then turned to its convex side if it has one; a piece that may be either
-   (seen from behind less often, or flat and in a single layer over its mean
-   plane, as a terrain) is smoothed both ways and keeps the reading on which
-   fewer neighbours that must agree disagree.
+   scan) or that is flat and in a single layer over its mean plane (a terrain)
+   is voted by the viewpoints on the upper side of its mean plane only, then
+   turned to its convex side if it has one; a piece that may be either (seen
+   from behind less often) is smoothed both ways and keeps the reading on
+   which fewer neighbours that must agree disagree.
    A set of more than `maximum_number_of_solved_points` distinct points is
    solved on a subset of that size, chosen by the points' coordinates (not
    their order), and every other point takes the sign its nearest solved

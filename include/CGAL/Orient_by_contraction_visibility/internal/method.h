@@ -154,8 +154,15 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // open_piece_facing_views), each view of a sample as 1 / share views.
   const double facing_weight = double(viewpoints.size()) * sample_share;
   const std::vector<double> two_sided_shares = sides_seen ? sides_seen->two_sided_shares() : std::vector<double>();
-  const std::vector<char> open = pieces_above(
-    two_sided_shares, contract ? open_piece_two_sided_share : open_piece_two_sided_share_of_normal_ends);
+  std::vector<char> open = pieces_above(two_sided_shares, contract ? open_piece_two_sided_share
+                                                                   : open_piece_two_sided_share_of_normal_ends);
+  // A flat piece in a single layer over its mean plane (a terrain, a facade, a sheet under noise) is
+  // open: read as closed, its noise layer would split into a top and a bottom (open_pieces.h).
+  const std::vector<char> single_layer =
+    sides_seen ? single_layer_pieces(points, component, sides_seen->planes(), neighborhoods.mean_extent)
+               : std::vector<char>();
+  for (std::size_t c = 0; c < single_layer.size(); ++c)
+    open[c] = open[c] || single_layer[c];
   // The side the facing votes alone give each point (scanners, sensors, the upper views of an open
   // piece): added to the paper's votes, or replacing them on an open piece, and a result against it
   // counts as a disagreement (consistency_selection.h).
@@ -185,25 +192,28 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const Smoothing_domain domain{neighborhoods.graph, component,     number_of_components,
                                 must_agree,          input_normals, facing_side_of_point};
   const std::vector<double>& scales = settings.confidence_weight_scales;
-  // Pieces that may be either a closed surface or a sheet under noise, and flat pieces in a single
-  // layer (a terrain, a facade: seen from one side per point), are read both ways (open_pieces.h).
+  // Pieces, not flat in one layer, that may be either a closed surface or a sheet under noise are
+  // read both ways (open_pieces.h). A spanning tree may replace the reading of these pieces and of
+  // the flat ones in one layer.
   std::vector<char> read_both_ways_pieces = pieces_above(two_sided_shares, open_piece_candidate_share);
-  if (sides_seen)
+  std::vector<char> tree_may_replace(read_both_ways_pieces);
+  for (std::size_t c = 0; c < single_layer.size(); ++c)
   {
-    const std::vector<char> single_layer =
-      single_layer_pieces(points, component, sides_seen->planes(), neighborhoods.mean_extent);
-    for (std::size_t c = 0; c < number_of_components; ++c)
-      read_both_ways_pieces[c] = read_both_ways_pieces[c] || single_layer[c];
+    read_both_ways_pieces[c] = read_both_ways_pieces[c] && !single_layer[c];
+    tree_may_replace[c] = tree_may_replace[c] || single_layer[c];
   }
   std::vector<char> open_if_read_again(open);
   for (std::size_t c = 0; c < open_if_read_again.size(); ++c)
     open_if_read_again[c] = read_both_ways_pieces[c] ? !open[c] : open[c];
-  const bool read_both_ways =
-    std::find(read_both_ways_pieces.begin(), read_both_ways_pieces.end(), 1) != read_both_ways_pieces.end();
+  const auto some = [](const std::vector<char>& pieces) {
+    return std::find(pieces.begin(), pieces.end(), 1) != pieces.end();
+  };
+  const bool read_both_ways = some(read_both_ways_pieces);
+  const bool try_tree = some(tree_may_replace);
   // Progress steps: each scale of each smoothed set of votes, then the spanning trees of the pieces
-  // read both ways and of the propagated pieces.
+  // read both ways or flat and of the propagated pieces.
   const std::size_t steps = scales.size() * (1 + (read_both_ways ? 1 : 0) + (check_undecided ? 2 : 0)) +
-                            (read_both_ways ? 1 : 0) + (check_undecided ? 1 : 0);
+                            (try_tree ? 1 : 0) + (check_undecided ? 1 : 0);
   std::size_t steps_done = 0;
   const auto step_done = [&] {
     return progress.report(voting_done + (1. - voting_done) * double(++steps_done) / double(steps + 1));
@@ -217,8 +227,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
     open.empty() || contract ? std::vector<Point>() : neighbour_centroids(neighborhoods.graph, points);
   if (!open.empty())
     turn_to_convex_side(points, contract ? inner : toward_concave, component, open, oriented);
-  // Each piece read both ways keeps the reading on which fewer reliable edges disagree, or the
-  // orientation of a spanning tree where that leaves far fewer disagreeing.
+  // Each piece read both ways keeps the reading on which fewer reliable edges disagree; that or a
+  // flat piece's reading gives way to a spanning tree's where that leaves far fewer disagreeing.
   if (read_both_ways)
   {
     const std::vector<double> facing_if_read_again = facing_sides(open_if_read_again);
@@ -230,7 +240,10 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
       return false;
     turn_to_convex_side(points, contract ? inner : toward_concave, component, open_if_read_again, read_again);
     keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, 1., oriented);
-    keep_spanning_tree_where_far_fewer_disagree(points, input_normals, must_agree, component, read_both_ways_pieces,
+  }
+  if (try_tree)
+  {
+    keep_spanning_tree_where_far_fewer_disagree(points, input_normals, must_agree, component, tree_may_replace,
                                                 oriented);
     if (!step_done())
       return false;

@@ -14,9 +14,10 @@
 // which needs no inside. The tree's own sign (its highest point's normal
 // turned up) is kept unless the visibility result clearly says the opposite.
 //
-// The same tree serves, always on, the pieces read both ways (open_pieces.h)
-// that both readings leave in patches: it replaces the reading kept where it
-// disagrees on far fewer reliable edges (consistency_selection.h).
+// The same tree serves, always on, the pieces read both ways and the flat
+// pieces in one layer (open_pieces.h) that their readings leave in patches:
+// it replaces the reading kept where it disagrees on far fewer reliable edges
+// (consistency_selection.h).
 
 #ifndef CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_UNDECIDED_PIECES_H
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_UNDECIDED_PIECES_H
@@ -98,8 +99,8 @@ inline void orient_piece_by_spanning_tree(const std::vector<Point>& points, cons
     oriented[std::get<2>(*p)] = sign * std::get<1>(*p);
 }
 
-/// A spanning tree's orientation of a piece read both ways (open_pieces.h)
-/// replaces the reading kept where it disagrees on this many times fewer
+/// A spanning tree's orientation of a piece read both ways or flat in one
+/// layer (open_pieces.h) replaces the reading kept where it disagrees on this many times fewer
 /// reliable edges. Under noise both readings can leave a sheet in patches,
 /// one per face of its noise layer, which the tree does not follow. On a
 /// closed shape the tree goes wrong across thin parts and sharp edges, where

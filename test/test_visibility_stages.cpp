@@ -159,6 +159,37 @@ TEST(Neighborhoods, GraphIsSymmetricAndComponentsAreSeparated)
   EXPECT_NE(component.front(), component.back());
 }
 
+TEST(Neighborhoods, TheGraphOfSomePiecesKeepsTheirEdgesRenumbered)
+{
+  // Three spheres, the middle one left out: the graph of the other two is theirs, numbered by rank.
+  shapes::Sample three = shapes::join(
+    shapes::join(shapes::sphere(500, Point(0, 0, 0), 1., 1), shapes::sphere(500, Point(5, 0, 0), 1., 2)),
+    shapes::sphere(500, Point(10, 0, 0), 1., 3));
+  const internal::Neighborhoods nb =
+    internal::tangential_neighborhoods<CGAL::Sequential_tag>(three.points, three.true_normals, 10);
+  std::size_t count = 0;
+  const std::vector<std::size_t> component = internal::label_components(
+    nb.graph, [](std::size_t, std::size_t) { return true; }, count);
+  ASSERT_EQ(count, 3u);
+  std::vector<char> pieces(3, 1);
+  pieces[component[500]] = 0;
+  const internal::Graph_of_pieces sub = internal::graph_of_pieces(nb.graph, component, pieces);
+  ASSERT_EQ(sub.points.size(), 1000u);
+  ASSERT_EQ(sub.graph.number_of_points(), 1000u);
+  for (std::size_t t = 0; t < sub.points.size(); ++t)
+  {
+    const std::size_t i = sub.points[t];
+    EXPECT_NE(component[i], component[500]);
+    ASSERT_EQ(sub.graph.degree(t), nb.graph.degree(i));
+    for (std::size_t k = 0; k < sub.graph.degree(t); ++k)
+      EXPECT_EQ(sub.points[sub.graph.begin(t)[k]], nb.graph.begin(i)[k]);
+  }
+  // No piece: no point, an empty graph.
+  const internal::Graph_of_pieces none = internal::graph_of_pieces(nb.graph, component, std::vector<char>(3, 0));
+  EXPECT_TRUE(none.points.empty());
+  EXPECT_EQ(none.graph.number_of_points(), 0u);
+}
+
 TEST(Contraction, MovesSpherePointsInwardOnAverage)
 {
   const shapes::Sample sphere = shapes::sphere(4000, Point(0, 0, 0), 1., 3);

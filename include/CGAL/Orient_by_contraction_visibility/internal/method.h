@@ -231,15 +231,43 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // flat piece's reading gives way to a spanning tree's where that leaves far fewer disagreeing.
   if (read_both_ways)
   {
+    // The second reading is smoothed on these pieces only: no smoothing crosses between pieces.
+    const Graph_of_pieces again = graph_of_pieces(neighborhoods.graph, component, read_both_ways_pieces);
+    const std::vector<Point> again_points = in_order(points, again.points);
+    const std::vector<Vector> again_normals = in_order(input_normals, again.points);
+    const std::vector<std::size_t> again_component = in_order(component, again.points);
+    const std::vector<std::pair<std::size_t, std::size_t> > again_must_agree =
+      reliable_edges(again.graph, again_points, again_normals);
     const std::vector<double> facing_if_read_again = facing_sides(open_if_read_again);
-    const Smoothing_domain domain_if_read_again{neighborhoods.graph, component,     number_of_components,
-                                                must_agree,          input_normals, facing_if_read_again};
+    const std::vector<double> again_facing = in_order(facing_if_read_again, again.points);
+    const Smoothing_domain domain_if_read_again{again.graph,      again_component, number_of_components,
+                                                again_must_agree, again_normals,   again_facing};
+    const std::vector<double> again_votes =
+      in_order(with_facing(votes, open_if_read_again, facing_if_read_again), again.points);
     std::vector<Vector> read_again;
-    if (!smooth_votes(solver, domain_if_read_again, with_facing(votes, open_if_read_again, facing_if_read_again),
-                      1. / sample_share, scales, scale_done, nullptr, read_again))
+    const auto smooth_again = [&](auto& again_solver) {
+      return smooth_votes(again_solver, domain_if_read_again, again_votes, 1. / sample_share, scales, scale_done,
+                          nullptr, read_again);
+    };
+    bool smoothed = false;
+    if (again.points.size() == points.size())
+      smoothed = smooth_again(solver);
+    else
+    {
+      auto pieces_solver = screened_laplacian_solver(combinatorial_laplacian(again.graph), solver_traits,
+                                                     mean_edge_slope(again.graph, again_points, again_normals),
+                                                     std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
+      pieces_solver.start_without_contraction();
+      smoothed = smooth_again(pieces_solver);
+    }
+    if (!smoothed)
       return false;
-    turn_to_convex_side(points, contract ? inner : toward_concave, component, open_if_read_again, read_again);
-    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, 1., oriented);
+    turn_to_convex_side(again_points, in_order(contract ? inner : toward_concave, again.points), again_component,
+                        open_if_read_again, read_again);
+    std::vector<Vector> candidate(oriented);
+    for (std::size_t t = 0; t < again.points.size(); ++t)
+      candidate[again.points[t]] = read_again[t];
+    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, candidate, 1., oriented);
   }
   if (try_tree)
   {

@@ -245,6 +245,38 @@ std::vector<std::size_t> label_components(const Neighbor_graph& graph, const Edg
   return label;
 }
 
+/// The points of the components flagged in `pieces` (`component` labels each
+/// point's), in index order, and `graph` among them, each point numbered by
+/// its rank there. A component's edges stay inside it, so each piece keeps
+/// its whole neighbourhood.
+struct Graph_of_pieces
+{
+  std::vector<std::size_t> points;
+  Neighbor_graph graph;
+};
+
+inline Graph_of_pieces graph_of_pieces(const Neighbor_graph& graph, const std::vector<std::size_t>& component,
+                                       const std::vector<char>& pieces)
+{
+  Graph_of_pieces sub;
+  const std::size_t none = (std::numeric_limits<std::size_t>::max)();
+  std::vector<std::size_t> rank(graph.number_of_points(), none);
+  for (std::size_t i = 0; i < graph.number_of_points(); ++i)
+    if (pieces[component[i]])
+    {
+      rank[i] = sub.points.size();
+      sub.points.push_back(i);
+    }
+  sub.graph.row_begin.reserve(sub.points.size() + 1);
+  for (const std::size_t i : sub.points)
+  {
+    for (const std::size_t* j = graph.begin(i); j != graph.end(i); ++j)
+      sub.graph.neighbors.push_back(rank[*j]);
+    sub.graph.row_begin.push_back(sub.graph.neighbors.size());
+  }
+  return sub;
+}
+
 } // namespace internal
 } // namespace Orient_by_contraction_visibility
 } // namespace CGAL

@@ -231,8 +231,16 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // flat piece's reading gives way to a spanning tree's where that leaves far fewer disagreeing.
   if (read_both_ways)
   {
-    // The second reading is smoothed on these pieces only: no smoothing crosses between pieces.
-    const Graph_of_pieces again = graph_of_pieces(neighborhoods.graph, component, read_both_ways_pieces);
+    // The second reading is smoothed on these pieces only (no smoothing crosses between pieces)
+    // where they hold at most half the points. Where they hold more, the analysis of a solver of
+    // their own costs more than smoothing every point with the run's solver: on hippo1.ply, whose
+    // pieces read both ways hold 78 % of its points, the call took 10 % longer.
+    std::vector<char> read_again_on(read_both_ways_pieces);
+    if (2 * std::size_t(std::count_if(component.begin(), component.end(),
+                                      [&](std::size_t c) { return read_both_ways_pieces[c] != 0; })) >
+        points.size())
+      read_again_on.assign(number_of_components, 1);
+    const Graph_of_pieces again = graph_of_pieces(neighborhoods.graph, component, read_again_on);
     const std::vector<Point> again_points = in_order(points, again.points);
     const std::vector<Vector> again_normals = in_order(input_normals, again.points);
     const std::vector<std::size_t> again_component = in_order(component, again.points);

@@ -153,9 +153,10 @@ inline std::vector<Piece_plane> piece_planes(const std::vector<Point>& points,
 /// a spanning tree may replace its reading (undecided_pieces.h). Read as
 /// closed too, such a sheet under noise (3 %) kept the closed reading, which
 /// splits its noise layer into a top and a bottom (half its points wrong),
-/// because that reading leaves fewer reliable edges disagreeing. The flattest closed meshes of CGAL's data are 0.25-0.34 (`knot2`,
-/// `turbine`, `cactus`, `man`), CGAL's airborne `b9_training.ply` 0.23, flat
-/// sheets under noise 0.01-0.3 (doc/tuning.md, "Flat pieces in one layer").
+/// because that reading leaves fewer reliable edges disagreeing. The
+/// flattest closed meshes of CGAL's data are 0.25-0.34 (`knot2`, `turbine`,
+/// `cactus`, `man`), CGAL's airborne `b9_training.ply` 0.23, flat sheets
+/// under noise 0.01-0.3 (doc/tuning.md, "Flat pieces in one layer").
 constexpr double flat_piece_thinness = 0.3;
 
 /// Over the mean plane of a flat piece, the cells (squares of this many mean

@@ -100,14 +100,14 @@ inline void orient_piece_by_spanning_tree(const std::vector<Point>& points, cons
 }
 
 /// A spanning tree's orientation of a piece read both ways or flat in one
-/// layer (open_pieces.h) replaces the reading kept where it disagrees on this many times fewer
-/// reliable edges. Under noise both readings can leave a sheet in patches,
-/// one per face of its noise layer, which the tree does not follow. On a
-/// closed shape the tree goes wrong across thin parts and sharp edges, where
-/// few edges are reliable: on CGAL's closed meshes read both ways it
-/// disagreed on 3.5 to 31 times fewer edges than the reading kept (none on
-/// one of them), on the sheets it got right by more, 84 to 609 times fewer
-/// or none (doc/tuning.md, "Sheets in patches").
+/// layer (open_pieces.h) replaces the reading kept where it disagrees on
+/// this many times fewer reliable edges. Under noise both readings can leave
+/// a sheet in patches, one per face of its noise layer, which the tree does
+/// not follow. On a closed shape the tree goes wrong across thin parts and
+/// sharp edges, where few edges are reliable: on CGAL's closed meshes read
+/// both ways it disagreed on 3.5 to 31 times fewer edges than the reading
+/// kept (none on one of them), on the sheets it got right by more, 84 to 609
+/// times fewer or none (doc/tuning.md, "Sheets in patches").
 constexpr double spanning_tree_disagreement_factor = 80.;
 
 /// On the pieces flagged in `pieces` on which `oriented` leaves some of the

@@ -10,6 +10,8 @@
 
 #include "flipped_sphere.h"
 #include "normalized_points.h"
+#include "orienters.h"
+#include "shapes.h"
 
 #include <gtest/gtest.h>
 
@@ -471,7 +473,8 @@ TEST(UndecidedPieces, APieceLeftInPatchesTakesTheTreeWhereItDisagreesFarLess)
     if (component[i] == component[i + 1])
       edges.emplace_back(i, i + 1);
   const std::vector<Vector> before = oriented;
-  internal::keep_spanning_tree_where_far_fewer_disagree(points, normals, edges, component, {1, 1, 0}, oriented);
+  internal::keep_spanning_tree_where_far_fewer_disagree<CGAL::Sequential_tag>(points, normals, edges, component,
+                                                                              {1, 1, 0}, oriented);
   const std::vector<std::size_t> left = internal::disagreements(edges, oriented, component, 3);
   EXPECT_EQ(left[0], 0u) << "the tree orients the piece in patches as one";
   EXPECT_GT(internal::disagreements(edges, before, component, 3)[0], 100u);
@@ -480,20 +483,43 @@ TEST(UndecidedPieces, APieceLeftInPatchesTakesTheTreeWhereItDisagreesFarLess)
     << "the consistent piece and the piece not flagged keep their orientation";
 }
 
+TEST(UndecidedPieces, TheTreePropagatesAsCgalsMstOrientNormals)
+{
+  // A thin plate under a little noise, PCA normals: propagation crosses between its two sheets
+  // where the tree does, so only the same graph and tree give the same signs. The tree's own sign
+  // is kept (the visibility result is the tree's).
+  for (unsigned seed = 1; seed <= 3; ++seed)
+  {
+    ground_truth::Sample plate = shapes::plate(3000, 0.1, seed);
+    std::mt19937 random(seed + 1);
+    std::normal_distribution<double> noise(0., 0.003);
+    for (ground_truth::Point_3& p : plate.points)
+      p = p + ground_truth::Vector_3(noise(random), noise(random), noise(random));
+    const std::vector<Vector> normals = ground_truth::pca_normals(plate.points, 18);
+    const std::vector<Vector> cgal = orienters::mst(plate.points, normals, 18);
+    std::vector<Vector> tree(cgal);
+    internal::orient_pieces_by_spanning_tree<CGAL::Sequential_tag>(
+      plate.points, normals, std::vector<std::size_t>(normals.size(), 0), {1}, tree);
+    EXPECT_EQ(orienters::sign_differences(tree, cgal), 0u) << "seed " << seed;
+  }
+}
+
 TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearlyOpposed)
 {
+  // Two flat pieces, input normals +z or -z: the first, of 500 points, is flagged; the second, of
+  // 100 points, is not.
   std::mt19937 random(12);
   std::uniform_real_distribution<double> unit(-1., 1.);
   std::vector<Point> points;
   std::vector<Vector> normals;
+  std::vector<std::size_t> component;
   for (std::size_t i = 0; i < 600; ++i)
   {
-    points.emplace_back(unit(random), unit(random), 0.);
+    points.emplace_back(unit(random) + (i < 500 ? 0. : 4.), unit(random), 0.);
     normals.emplace_back(0., 0., i % 3 ? 1. : -1.);
+    component.push_back(i < 500 ? 0 : 1);
   }
-  // The piece is the first 500 points; the last 100 are not in it.
-  std::vector<std::size_t> piece(500);
-  std::iota(piece.begin(), piece.end(), std::size_t(0));
+  const std::vector<char> flagged = {1, 0};
   const auto count_up = [](const std::vector<Vector>& n, std::size_t begin, std::size_t end) {
     return std::size_t(std::count_if(n.begin() + std::ptrdiff_t(begin), n.begin() + std::ptrdiff_t(end),
                                      [](const Vector& v) { return v.z() > 0.; }));
@@ -502,17 +528,13 @@ TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearl
   std::vector<Vector> oriented(normals);
   for (std::size_t i = 0; i < 500; ++i)
     oriented[i] = Vector(0., 0., i % 2 ? 1. : -1.);
-  internal::orient_piece_by_spanning_tree(points, normals, piece, oriented);
+  internal::orient_pieces_by_spanning_tree<CGAL::Sequential_tag>(points, normals, component, flagged, oriented);
   EXPECT_EQ(count_up(oriented, 0, 500), 500u);
   EXPECT_EQ(std::vector<Vector>(oriented.begin() + 500, oriented.end()),
-            std::vector<Vector>(normals.begin() + 500, normals.end()));
+            std::vector<Vector>(normals.begin() + 500, normals.end()))
+    << "the piece not flagged keeps its orientation";
   // Visibility down on the whole piece: the tree takes that sign.
   std::vector<Vector> down(600, Vector(0., 0., -1.));
-  internal::orient_piece_by_spanning_tree(points, normals, piece, down);
+  internal::orient_pieces_by_spanning_tree<CGAL::Sequential_tag>(points, normals, component, flagged, down);
   EXPECT_EQ(count_up(down, 0, 500), 0u);
-  // A piece of no more points than the tree's neighbours keeps the visibility result.
-  std::vector<Vector> small(oriented);
-  internal::orient_piece_by_spanning_tree(points, normals,
-                                          std::vector<std::size_t>(piece.begin(), piece.begin() + 18), small);
-  EXPECT_EQ(small, oriented);
 }

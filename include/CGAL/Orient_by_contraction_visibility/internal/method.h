@@ -279,8 +279,8 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   }
   if (try_tree)
   {
-    keep_spanning_tree_where_far_fewer_disagree(points, input_normals, must_agree, component, tree_may_replace,
-                                                oriented);
+    keep_spanning_tree_where_far_fewer_disagree<ConcurrencyTag>(points, input_normals, must_agree, component,
+                                                                tree_may_replace, oriented);
     if (!step_done())
       return false;
   }
@@ -295,12 +295,10 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
         return false;
     const std::vector<double> agreement =
       agreement_per_piece(group_oriented[0], group_oriented[1], component, number_of_components);
-    std::vector<std::vector<std::size_t> > undecided(number_of_components);
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (agreement[component[i]] < settings.viewpoint_agreement_threshold)
-        undecided[component[i]].push_back(i);
-    for (const std::vector<std::size_t>& piece : undecided)
-      orient_piece_by_spanning_tree(points, input_normals, piece, oriented);
+    std::vector<char> undecided(number_of_components, 0);
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      undecided[c] = agreement[c] < settings.viewpoint_agreement_threshold;
+    orient_pieces_by_spanning_tree<ConcurrencyTag>(points, input_normals, component, undecided, oriented);
     if (!step_done())
       return false;
   }

@@ -110,6 +110,55 @@ struct Point_index_search
   typedef Knn_search::Tree Tree;
 };
 
+/// The undirected graph in which i and j are neighbours when either lists
+/// the other: `listed[i * per_point + t]` is the t-th point i lists, or
+/// `no_neighbor` past the end of its list. Rows are sorted, without repeats.
+constexpr std::size_t no_neighbor = (std::numeric_limits<std::size_t>::max)();
+
+inline Neighbor_graph symmetric_graph(const std::vector<std::size_t>& listed, std::size_t per_point)
+{
+  const std::size_t n = per_point == 0 ? 0 : listed.size() / per_point;
+  std::vector<std::size_t> degree(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t t = 0; t < per_point; ++t)
+      if (listed[i * per_point + t] != no_neighbor)
+      {
+        ++degree[i];
+        ++degree[listed[i * per_point + t]];
+      }
+  Neighbor_graph graph;
+  graph.row_begin.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    graph.row_begin[i + 1] = graph.row_begin[i] + degree[i];
+  graph.neighbors.resize(graph.row_begin[n]);
+  std::vector<std::size_t> fill(graph.row_begin.begin(), graph.row_begin.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t t = 0; t < per_point; ++t)
+    {
+      const std::size_t j = listed[i * per_point + t];
+      if (j == no_neighbor)
+        continue;
+      graph.neighbors[fill[i]++] = j;
+      graph.neighbors[fill[j]++] = i;
+    }
+  // Remove the pairs both ends listed, and compact the rows.
+  std::size_t write = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t* first = graph.neighbors.data() + graph.row_begin[i];
+    std::size_t* last = graph.neighbors.data() + graph.row_begin[i + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    graph.row_begin[i] = write;
+    for (std::size_t* j = first; j != last; ++j)
+      graph.neighbors[write++] = *j;
+  }
+  graph.row_begin[n] = write;
+  graph.neighbors.resize(write);
+  graph.neighbors.shrink_to_fit();
+  return graph;
+}
+
 /// Neighbourhoods of `points` (normalized frame) with unit `normals`: k
 /// nearest neighbours by CGAL's kd-tree, filtered by eq. 3, symmetrized. E is
 /// the mean over the points of the mean distance to their k nearest
@@ -133,7 +182,6 @@ Neighborhoods tangential_neighborhoods(const std::vector<Point>& points, const s
     return result;
   }
   const std::size_t keep = kept_neighbors(k);
-  const std::size_t no_neighbor = (std::numeric_limits<std::size_t>::max)();
 
   const Point_of_index point_of_index = CGAL::make_property_map(points);
   Tree tree(boost::counting_iterator<std::size_t>(0), boost::counting_iterator<std::size_t>(n),
@@ -169,45 +217,7 @@ Neighborhoods tangential_neighborhoods(const std::vector<Point>& points, const s
     });
   result.mean_extent = std::accumulate(mean_distance.begin(), mean_distance.end(), 0.) / double(n);
 
-  // Symmetrize: row i holds j when i kept j or j kept i, once, sorted.
-  std::vector<std::size_t> degree(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t t = 0; t < keep; ++t)
-      if (kept[i * keep + t] != no_neighbor)
-      {
-        ++degree[i];
-        ++degree[kept[i * keep + t]];
-      }
-  Neighbor_graph& graph = result.graph;
-  graph.row_begin.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    graph.row_begin[i + 1] = graph.row_begin[i] + degree[i];
-  graph.neighbors.resize(graph.row_begin[n]);
-  std::vector<std::size_t> fill(graph.row_begin.begin(), graph.row_begin.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t t = 0; t < keep; ++t)
-    {
-      const std::size_t j = kept[i * keep + t];
-      if (j == no_neighbor)
-        continue;
-      graph.neighbors[fill[i]++] = j;
-      graph.neighbors[fill[j]++] = i;
-    }
-  // Remove the pairs both ends kept, and compact the rows.
-  std::size_t write = 0;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    std::size_t* first = graph.neighbors.data() + graph.row_begin[i];
-    std::size_t* last = graph.neighbors.data() + graph.row_begin[i + 1];
-    std::sort(first, last);
-    last = std::unique(first, last);
-    graph.row_begin[i] = write;
-    for (std::size_t* j = first; j != last; ++j)
-      graph.neighbors[write++] = *j;
-  }
-  graph.row_begin[n] = write;
-  graph.neighbors.resize(write);
-  graph.neighbors.shrink_to_fit();
+  result.graph = symmetric_graph(kept, keep);
   return result;
 }
 

@@ -10,8 +10,8 @@
 // on too large a share of a connected piece, the votes do not tell its sides
 // apart: an open sheet has no inside and its votes follow the side each part
 // of it bends to, or the noise layer a point lies in. Such a piece is
-// oriented by CGAL's minimum spanning tree propagation (mst_orient_normals),
-// which needs no inside. The tree's own sign (its highest point's normal
+// oriented by propagation along a minimum spanning tree, as CGAL's
+// mst_orient_normals does, which needs no inside. The tree's own sign (its highest point's normal
 // turned up) is kept unless the visibility result clearly says the opposite.
 //
 // The same tree serves, always on, the pieces read both ways and the flat
@@ -23,23 +23,26 @@
 #define CGAL_ORIENT_BY_CONTRACTION_VISIBILITY_INTERNAL_UNDECIDED_PIECES_H
 
 #include <CGAL/Orient_by_contraction_visibility/internal/consistency_selection.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/neighborhoods.h>
 #include <CGAL/Orient_by_contraction_visibility/internal/normalization.h>
+#include <CGAL/Orient_by_contraction_visibility/internal/spatial_order.h>
 
-#include <CGAL/mst_orient_normals.h>
+#include <CGAL/for_each.h>
 #include <CGAL/property_map.h>
 
-#include <tuple>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/prim_minimum_spanning_tree.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Orient_by_contraction_visibility {
 namespace internal {
-
-/// Neighbours of CGAL's Riemannian graph in the propagation (the value of
-/// CGAL's own mst_orient_normals examples). A piece with no more points than
-/// this keeps its visibility orientation.
-constexpr unsigned int spanning_tree_neighbors = 18;
 
 /// The propagated orientation replaces the tree's sign by the visibility
 /// result's only where the two agree on less than this share of the piece.
@@ -72,31 +75,140 @@ inline std::vector<double> agreement_per_piece(const std::vector<Vector>& a, con
   return agree;
 }
 
-/// Orients the points of `piece` (indices into `points`) by CGAL's minimum
-/// spanning tree over `spanning_tree_neighbors` neighbours, writing them in
-/// `oriented`, which holds the visibility result on entry. Points the tree
-/// does not reach keep the visibility result.
-inline void orient_piece_by_spanning_tree(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
-                                          const std::vector<std::size_t>& piece, std::vector<Vector>& oriented)
+/// Neighbours of each point in the spanning tree's graph (the k of CGAL's
+/// own mst_orient_normals examples).
+constexpr std::size_t spanning_tree_neighbors = 18;
+
+/// The graph a spanning tree runs on, as CGAL's mst_orient_normals builds it
+/// (its Riemannian graph) when called on each piece (`component`, of
+/// `number_of_pieces`) of the points `on_tree`, numbered by their rank
+/// there: a point is joined to those of its spanning_tree_neighbors nearest
+/// in its piece that come after it. It is not the run's neighbour graph: the tree is judged by the
+/// reliable edges of that graph, which a tree over it would follow where it
+/// goes wrong too (doc/tuning.md, "Sheets in patches").
+template <typename ConcurrencyTag>
+Neighbor_graph spanning_tree_graph(const std::vector<Point>& points, const std::vector<std::size_t>& component,
+                                   std::size_t number_of_pieces, const std::vector<std::size_t>& on_tree)
 {
-  if (piece.size() <= spanning_tree_neighbors)
-    return;
-  typedef std::tuple<Point, Vector, std::size_t> Indexed_point;
-  std::vector<Indexed_point> tree_points;
-  tree_points.reserve(piece.size());
-  for (std::size_t i : piece)
-    tree_points.emplace_back(points[i], input_normals[i], i);
-  const auto first_unreached =
-    CGAL::mst_orient_normals(tree_points, spanning_tree_neighbors,
-                             CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Indexed_point>())
-                               .normal_map(CGAL::Nth_of_tuple_property_map<1, Indexed_point>()));
-  std::size_t agree = 0;
-  for (auto p = tree_points.begin(); p != first_unreached; ++p)
-    agree += std::get<1>(*p) * oriented[std::get<2>(*p)] > 0.;
-  const std::size_t reached = std::size_t(first_unreached - tree_points.begin());
-  const double sign = double(agree) < clearly_opposite_share * double(reached) ? -1. : 1.;
-  for (auto p = tree_points.begin(); p != first_unreached; ++p)
-    oriented[std::get<2>(*p)] = sign * std::get<1>(*p);
+  typedef Point_index_search::Tree Tree;
+  const std::size_t k = spanning_tree_neighbors;
+  const std::vector<Point> tree_points = in_order(points, on_tree);
+  const Point_index_search::Point_of_index point_of_rank = CGAL::make_property_map(tree_points);
+  const Point_index_search::Distance distance(point_of_rank);
+  std::vector<std::vector<std::size_t> > ranks_of_piece(number_of_pieces);
+  for (std::size_t r = 0; r < on_tree.size(); ++r)
+    ranks_of_piece[component[on_tree[r]]].push_back(r);
+  std::vector<std::size_t> listed(on_tree.size() * k, no_neighbor);
+  for (const std::vector<std::size_t>& ranks : ranks_of_piece)
+  {
+    if (ranks.empty())
+      continue;
+    Tree tree(ranks.begin(), ranks.end(), typename Tree::Splitter(), Point_index_search::Traits(point_of_rank));
+    tree.template build<ConcurrencyTag>();
+    CGAL::for_each<ConcurrencyTag>(ranks, [&](std::size_t r) {
+      // k + 1: the query point itself is among the results.
+      Point_index_search::Knn_search search(tree, tree_points[r], static_cast<unsigned int>(k + 1), 0, true,
+                                            distance);
+      std::size_t t = 0;
+      for (const auto& hit : search)
+        if (hit.first > r && t < k)
+          listed[r * k + t++] = hit.first;
+      return true;
+    });
+  }
+  return symmetric_graph(listed, k);
+}
+
+/// Orients the pieces flagged in `pieces` (`component` labels each point's)
+/// by propagation along a minimum spanning tree, as CGAL's
+/// mst_orient_normals does: over spanning_tree_graph(), edge weight
+/// 1 - |n_i . n_j|, Boost's Prim from a source joined at weight 0 to each
+/// piece's highest point, whose normal is turned up. `oriented` holds the
+/// visibility result on entry and receives the propagated orientation on the
+/// flagged pieces, or its opposite on a piece where the two agree on less
+/// than clearly_opposite_share of it. Points the tree does not reach (a
+/// piece in several parts at that many neighbours) keep the visibility
+/// result.
+template <typename ConcurrencyTag>
+void orient_pieces_by_spanning_tree(const std::vector<Point>& points, const std::vector<Vector>& input_normals,
+                                    const std::vector<std::size_t>& component, const std::vector<char>& pieces,
+                                    std::vector<Vector>& oriented)
+{
+  std::vector<std::size_t> on_tree;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (pieces[component[i]])
+      on_tree.push_back(i);
+  const Neighbor_graph graph = spanning_tree_graph<ConcurrencyTag>(points, component, pieces.size(), on_tree);
+  const std::size_t n = on_tree.size(), source = n, none = std::size_t(-1);
+  std::vector<std::size_t> highest(pieces.size(), none);
+  for (std::size_t r = 0; r < n; ++r)
+  {
+    std::size_t& top = highest[component[on_tree[r]]];
+    if (top == none || points[on_tree[r]].z() > points[on_tree[top]].z())
+      top = r;
+  }
+  // The edges by source vertex, as Boost's compressed rows take them.
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  std::vector<double> weights;
+  for (std::size_t r = 0; r < n; ++r)
+    for (const std::size_t* s = graph.begin(r); s != graph.end(r); ++s)
+    {
+      edges.emplace_back(r, *s);
+      weights.push_back((std::max)(0., 1. - std::abs(input_normals[on_tree[r]] * input_normals[on_tree[*s]])));
+    }
+  for (std::size_t top : highest)
+    if (top != none)
+    {
+      edges.emplace_back(source, top);
+      weights.push_back(0.);
+    }
+  typedef boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, double> Tree_graph;
+  const Tree_graph tree_graph(boost::edges_are_sorted, edges.begin(), edges.end(), weights.begin(), n + 1);
+  std::vector<std::size_t> parent(n + 1);
+  std::vector<double> distance(n + 1);
+  std::vector<Vector> propagated = in_order(input_normals, on_tree);
+  std::vector<char> reached(n, 0);
+  // Prim examines a point once its parent in the tree is examined and oriented.
+  struct Propagation : boost::default_dijkstra_visitor
+  {
+    const std::vector<std::size_t>* parent;
+    std::vector<Vector>* normals;
+    std::vector<char>* reached;
+    std::size_t source;
+    void examine_vertex(std::size_t r, const Tree_graph&) const
+    {
+      if (r == source)
+        return;
+      (*reached)[r] = 1;
+      Vector& normal = (*normals)[r];
+      const std::size_t from = (*parent)[r];
+      if (from == source ? normal.z() < 0. : (*normals)[from] * normal < 0.)
+        normal = -normal;
+    }
+  } propagation;
+  propagation.parent = &parent;
+  propagation.normals = &propagated;
+  propagation.reached = &reached;
+  propagation.source = source;
+  const auto index = boost::get(boost::vertex_index, tree_graph);
+  boost::prim_minimum_spanning_tree(tree_graph, source, boost::make_iterator_property_map(parent.begin(), index),
+                                    boost::make_iterator_property_map(distance.begin(), index),
+                                    boost::get(boost::edge_bundle, tree_graph), index, propagation);
+  // The tree's sign, unless the visibility result is clearly opposite.
+  std::vector<std::size_t> agree(pieces.size(), 0), size(pieces.size(), 0);
+  for (std::size_t r = 0; r < n; ++r)
+    if (reached[r])
+    {
+      ++size[component[on_tree[r]]];
+      agree[component[on_tree[r]]] += propagated[r] * oriented[on_tree[r]] > 0.;
+    }
+  for (std::size_t r = 0; r < n; ++r)
+  {
+    const std::size_t c = component[on_tree[r]];
+    if (reached[r])
+      oriented[on_tree[r]] =
+        double(agree[c]) < clearly_opposite_share * double(size[c]) ? -propagated[r] : propagated[r];
+  }
 }
 
 /// A spanning tree's orientation of a piece read both ways or flat in one
@@ -112,21 +224,21 @@ constexpr double spanning_tree_disagreement_factor = 80.;
 
 /// On the pieces flagged in `pieces` on which `oriented` leaves some of the
 /// reliable `edges` disagreeing, the orientation of
-/// orient_piece_by_spanning_tree() replaces `oriented` where it disagrees on
+/// orient_pieces_by_spanning_tree() replaces `oriented` where it disagrees on
 /// spanning_tree_disagreement_factor times fewer of them.
-inline void keep_spanning_tree_where_far_fewer_disagree(
-  const std::vector<Point>& points, const std::vector<Vector>& input_normals,
-  const std::vector<std::pair<std::size_t, std::size_t> >& edges, const std::vector<std::size_t>& component,
-  const std::vector<char>& pieces, std::vector<Vector>& oriented)
+template <typename ConcurrencyTag>
+void keep_spanning_tree_where_far_fewer_disagree(const std::vector<Point>& points,
+                                                 const std::vector<Vector>& input_normals,
+                                                 const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                                                 const std::vector<std::size_t>& component,
+                                                 const std::vector<char>& pieces, std::vector<Vector>& oriented)
 {
   const std::vector<std::size_t> left = disagreements(edges, oriented, component, pieces.size());
-  std::vector<std::vector<std::size_t> > in_patches(pieces.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (pieces[component[i]] && left[component[i]] > 0)
-      in_patches[component[i]].push_back(i);
+  std::vector<char> in_patches(pieces.size(), 0);
+  for (std::size_t c = 0; c < pieces.size(); ++c)
+    in_patches[c] = pieces[c] && left[c] > 0;
   std::vector<Vector> propagated(oriented);
-  for (const std::vector<std::size_t>& piece : in_patches)
-    orient_piece_by_spanning_tree(points, input_normals, piece, propagated);
+  orient_pieces_by_spanning_tree<ConcurrencyTag>(points, input_normals, component, in_patches, propagated);
   keep_fewer_disagreements(edges, component, pieces, propagated, spanning_tree_disagreement_factor, oriented);
 }
 

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
@@ -68,6 +69,56 @@ inline Visibility_setup normalized_visibility(const Settings& settings, const No
   }
   visibility.viewpoint_group = viewpoint_groups(visibility.viewpoints.size(), settings.viewpoints.empty());
   return visibility;
+}
+
+/// The second reading of the pieces flagged in `pieces` (open_pieces.h):
+/// its side votes `votes`, each standing for `vote_scale` views, smoothed
+/// as smooth_votes() does on `domain` (every point's, with this reading's
+/// facing sides), then turned to the convex side (toward `sinks`) on the
+/// pieces `open_pieces` of this reading. `read_again` receives it on those
+/// pieces. It is smoothed on these pieces only (no smoothing crosses between
+/// pieces) where they hold at most half the points. Where they hold more,
+/// the analysis of a solver of their own costs more than smoothing every
+/// point with the run's `solver`: on hippo1.ply, whose pieces read both ways
+/// hold 78 % of its points, the call took 10 % longer.
+template <typename ConcurrencyTag, typename Solver, typename SolverTraits>
+bool read_pieces_again(Solver& solver, const SolverTraits& solver_traits, const Smoothing_domain& domain,
+                       const std::vector<Point>& points, const std::vector<Point>& sinks,
+                       const std::vector<char>& pieces, const std::vector<char>& open_pieces,
+                       const std::vector<double>& votes, double vote_scale, const std::vector<double>& scales,
+                       const std::function<bool(std::size_t)>& scale_done, std::vector<Vector>& read_again)
+{
+  const std::vector<std::size_t>& component = domain.component;
+  const std::size_t on_pieces =
+    std::size_t(std::count_if(component.begin(), component.end(), [&](std::size_t c) { return pieces[c] != 0; }));
+  if (2 * on_pieces > points.size())
+  {
+    if (!smooth_votes(solver, domain, votes, vote_scale, scales, scale_done, nullptr, read_again))
+      return false;
+    turn_to_convex_side(points, sinks, component, open_pieces, read_again);
+    return true;
+  }
+  const Graph_of_pieces sub = graph_of_pieces(domain.graph, component, pieces);
+  const std::vector<Point> sub_points = in_order(points, sub.points);
+  const std::vector<Vector> sub_normals = in_order(domain.input_normals, sub.points);
+  const std::vector<std::size_t> sub_component = in_order(component, sub.points);
+  const std::vector<std::pair<std::size_t, std::size_t> > sub_must_agree =
+    reliable_edges(sub.graph, sub_points, sub_normals);
+  const std::vector<double> sub_facing = in_order(domain.facing, sub.points);
+  const Smoothing_domain sub_domain{sub.graph,      sub_component, domain.number_of_components,
+                                    sub_must_agree, sub_normals,   sub_facing};
+  auto pieces_solver = screened_laplacian_solver(combinatorial_laplacian(sub.graph), solver_traits,
+                                                 mean_edge_slope(sub.graph, sub_points, sub_normals),
+                                                 std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
+  pieces_solver.start_without_contraction();
+  std::vector<Vector> sub_read_again;
+  if (!smooth_votes(pieces_solver, sub_domain, in_order(votes, sub.points), vote_scale, scales, scale_done, nullptr,
+                    sub_read_again))
+    return false;
+  turn_to_convex_side(sub_points, in_order(sinks, sub.points), sub_component, open_pieces, sub_read_again);
+  for (std::size_t t = 0; t < sub.points.size(); ++t)
+    read_again[sub.points[t]] = sub_read_again[t];
+  return true;
 }
 
 /// Steps 2-7 on orientable, distinct points in the normalized frame: N_out, and the votes.
@@ -231,51 +282,16 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   // flat piece's reading gives way to a spanning tree's where that leaves far fewer disagreeing.
   if (read_both_ways)
   {
-    // The second reading is smoothed on these pieces only (no smoothing crosses between pieces)
-    // where they hold at most half the points. Where they hold more, the analysis of a solver of
-    // their own costs more than smoothing every point with the run's solver: on hippo1.ply, whose
-    // pieces read both ways hold 78 % of its points, the call took 10 % longer.
-    std::vector<char> read_again_on(read_both_ways_pieces);
-    if (2 * std::size_t(std::count_if(component.begin(), component.end(),
-                                      [&](std::size_t c) { return read_both_ways_pieces[c] != 0; })) >
-        points.size())
-      read_again_on.assign(number_of_components, 1);
-    const Graph_of_pieces again = graph_of_pieces(neighborhoods.graph, component, read_again_on);
-    const std::vector<Point> again_points = in_order(points, again.points);
-    const std::vector<Vector> again_normals = in_order(input_normals, again.points);
-    const std::vector<std::size_t> again_component = in_order(component, again.points);
-    const std::vector<std::pair<std::size_t, std::size_t> > again_must_agree =
-      reliable_edges(again.graph, again_points, again_normals);
     const std::vector<double> facing_if_read_again = facing_sides(open_if_read_again);
-    const std::vector<double> again_facing = in_order(facing_if_read_again, again.points);
-    const Smoothing_domain domain_if_read_again{again.graph,      again_component, number_of_components,
-                                                again_must_agree, again_normals,   again_facing};
-    const std::vector<double> again_votes =
-      in_order(with_facing(votes, open_if_read_again, facing_if_read_again), again.points);
-    std::vector<Vector> read_again;
-    const auto smooth_again = [&](auto& again_solver) {
-      return smooth_votes(again_solver, domain_if_read_again, again_votes, 1. / sample_share, scales, scale_done,
-                          nullptr, read_again);
-    };
-    bool smoothed = false;
-    if (again.points.size() == points.size())
-      smoothed = smooth_again(solver);
-    else
-    {
-      auto pieces_solver = screened_laplacian_solver(combinatorial_laplacian(again.graph), solver_traits,
-                                                     mean_edge_slope(again.graph, again_points, again_normals),
-                                                     std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value);
-      pieces_solver.start_without_contraction();
-      smoothed = smooth_again(pieces_solver);
-    }
-    if (!smoothed)
+    const Smoothing_domain domain_if_read_again{neighborhoods.graph, component,     number_of_components,
+                                                must_agree,          input_normals, facing_if_read_again};
+    std::vector<Vector> read_again(oriented);
+    if (!read_pieces_again<ConcurrencyTag>(
+          solver, solver_traits, domain_if_read_again, points, contract ? inner : toward_concave,
+          read_both_ways_pieces, open_if_read_again, with_facing(votes, open_if_read_again, facing_if_read_again),
+          1. / sample_share, scales, scale_done, read_again))
       return false;
-    turn_to_convex_side(again_points, in_order(contract ? inner : toward_concave, again.points), again_component,
-                        open_if_read_again, read_again);
-    std::vector<Vector> candidate(oriented);
-    for (std::size_t t = 0; t < again.points.size(); ++t)
-      candidate[again.points[t]] = read_again[t];
-    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, candidate, 1., oriented);
+    keep_fewer_disagreements(must_agree, component, read_both_ways_pieces, read_again, 1., oriented);
   }
   if (try_tree)
   {

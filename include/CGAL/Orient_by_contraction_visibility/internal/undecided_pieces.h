@@ -83,9 +83,10 @@ constexpr std::size_t spanning_tree_neighbors = 18;
 /// (its Riemannian graph) when called on each piece (`component`, of
 /// `number_of_pieces`) of the points `on_tree`, numbered by their rank
 /// there: a point is joined to those of its spanning_tree_neighbors nearest
-/// in its piece that come after it. It is not the run's neighbour graph: the tree is judged by the
-/// reliable edges of that graph, which a tree over it would follow where it
-/// goes wrong too (doc/tuning.md, "Sheets in patches").
+/// in its piece that come after it. It is not the run's neighbour graph:
+/// the tree is judged by the reliable edges of that graph, which a tree over
+/// it would follow where it goes wrong too (doc/tuning.md, "The spanning
+/// tree built here").
 template <typename ConcurrencyTag>
 Neighbor_graph spanning_tree_graph(const std::vector<Point>& points, const std::vector<std::size_t>& component,
                                    std::size_t number_of_pieces, const std::vector<std::size_t>& on_tree)

@@ -195,9 +195,9 @@ namespace CGAL {
      \cgalParamNBegin{viewpoint_agreement_threshold}
        \cgalParamDescription{the viewpoints are split in two groups (for the default ones, the 6
                              face centres and the 8 corners; for a given range, its even and odd
-                             positions) whose votes are smoothed separately; a connected piece of
-                             more than 18 points on which the two results agree on less than this
-                             share of its points is oriented by `mst_orient_normals()` over 18
+                             positions) whose votes are smoothed separately; a connected piece on
+                             which the two results agree on less than this share of its points is
+                             oriented by the spanning tree of `mst_orient_normals()` over 18
                              neighbours instead, keeping that function's sign unless the visibility
                              result disagrees with it on more than two thirds of the points the tree
                              reaches (points it does not reach keep the visibility result). Meant for

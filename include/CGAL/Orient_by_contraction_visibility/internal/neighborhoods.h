@@ -110,11 +110,12 @@ struct Point_index_search
   typedef Knn_search::Tree Tree;
 };
 
+/// The end of a point's list of neighbours (symmetric_graph()).
+constexpr std::size_t no_neighbor = (std::numeric_limits<std::size_t>::max)();
+
 /// The undirected graph in which i and j are neighbours when either lists
 /// the other: `listed[i * per_point + t]` is the t-th point i lists, or
 /// `no_neighbor` past the end of its list. Rows are sorted, without repeats.
-constexpr std::size_t no_neighbor = (std::numeric_limits<std::size_t>::max)();
-
 inline Neighbor_graph symmetric_graph(const std::vector<std::size_t>& listed, std::size_t per_point)
 {
   const std::size_t n = per_point == 0 ? 0 : listed.size() / per_point;

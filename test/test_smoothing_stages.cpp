@@ -537,4 +537,9 @@ TEST(UndecidedPieces, TheTreeOrientsAPieceConsistentlyWithItsOwnSignUnlessClearl
   std::vector<Vector> down(600, Vector(0., 0., -1.));
   internal::orient_pieces_by_spanning_tree<CGAL::Sequential_tag>(points, normals, component, flagged, down);
   EXPECT_EQ(count_up(down, 0, 500), 0u);
+  // No piece flagged: nothing changes (and no search is made over no points).
+  std::vector<Vector> unflagged(oriented);
+  internal::orient_pieces_by_spanning_tree<CGAL::Sequential_tag>(points, normals, component, {0, 0}, unflagged);
+  EXPECT_EQ(unflagged, oriented);
+  EXPECT_EQ(internal::spanning_tree_graph<CGAL::Sequential_tag>(points, component, 2, {}).number_of_points(), 0u);
 }

@@ -92,6 +92,8 @@ Neighbor_graph spanning_tree_graph(const std::vector<Point>& points, const std::
                                    std::size_t number_of_pieces, const std::vector<std::size_t>& on_tree)
 {
   typedef Point_index_search::Tree Tree;
+  if (on_tree.empty())
+    return Neighbor_graph();
   const std::size_t k = spanning_tree_neighbors;
   const std::vector<Point> tree_points = in_order(points, on_tree);
   const Point_index_search::Point_of_index point_of_rank = CGAL::make_property_map(tree_points);
@@ -139,6 +141,8 @@ void orient_pieces_by_spanning_tree(const std::vector<Point>& points, const std:
   for (std::size_t i = 0; i < points.size(); ++i)
     if (pieces[component[i]])
       on_tree.push_back(i);
+  if (on_tree.empty())
+    return;
   const Neighbor_graph graph = spanning_tree_graph<ConcurrencyTag>(points, component, pieces.size(), on_tree);
   const std::size_t n = on_tree.size(), source = n, none = std::size_t(-1);
   std::vector<std::size_t> highest(pieces.size(), none);

@@ -11,8 +11,9 @@
 // apart: an open sheet has no inside and its votes follow the side each part
 // of it bends to, or the noise layer a point lies in. Such a piece is
 // oriented by propagation along a minimum spanning tree, as CGAL's
-// mst_orient_normals does, which needs no inside. The tree's own sign (its highest point's normal
-// turned up) is kept unless the visibility result clearly says the opposite.
+// mst_orient_normals does, which needs no inside. The tree's own sign (its
+// highest point's normal turned up) is kept unless the visibility result
+// clearly says the opposite.
 //
 // The same tree serves, always on, the pieces read both ways and the flat
 // pieces in one layer (open_pieces.h) that their readings leave in patches:
@@ -172,19 +173,16 @@ void orient_pieces_by_spanning_tree(const std::vector<Point>& points, const std:
   std::vector<std::size_t> parent(n + 1);
   std::vector<double> distance(n + 1);
   std::vector<Vector> propagated = in_order(input_normals, on_tree);
-  std::vector<char> reached(n, 0);
   // Prim examines a point once its parent in the tree is examined and oriented.
   struct Propagation : boost::default_dijkstra_visitor
   {
     const std::vector<std::size_t>* parent;
     std::vector<Vector>* normals;
-    std::vector<char>* reached;
     std::size_t source;
     void examine_vertex(std::size_t r, const Tree_graph&) const
     {
       if (r == source)
         return;
-      (*reached)[r] = 1;
       Vector& normal = (*normals)[r];
       const std::size_t from = (*parent)[r];
       if (from == source ? normal.z() < 0. : (*normals)[from] * normal < 0.)
@@ -193,16 +191,17 @@ void orient_pieces_by_spanning_tree(const std::vector<Point>& points, const std:
   } propagation;
   propagation.parent = &parent;
   propagation.normals = &propagated;
-  propagation.reached = &reached;
   propagation.source = source;
   const auto index = boost::get(boost::vertex_index, tree_graph);
   boost::prim_minimum_spanning_tree(tree_graph, source, boost::make_iterator_property_map(parent.begin(), index),
                                     boost::make_iterator_property_map(distance.begin(), index),
                                     boost::get(boost::edge_bundle, tree_graph), index, propagation);
+  // Prim leaves a point it does not reach its own parent.
+  const auto reached = [&](std::size_t r) { return parent[r] != r; };
   // The tree's sign, unless the visibility result is clearly opposite.
   std::vector<std::size_t> agree(pieces.size(), 0), size(pieces.size(), 0);
   for (std::size_t r = 0; r < n; ++r)
-    if (reached[r])
+    if (reached(r))
     {
       ++size[component[on_tree[r]]];
       agree[component[on_tree[r]]] += propagated[r] * oriented[on_tree[r]] > 0.;
@@ -210,7 +209,7 @@ void orient_pieces_by_spanning_tree(const std::vector<Point>& points, const std:
   for (std::size_t r = 0; r < n; ++r)
   {
     const std::size_t c = component[on_tree[r]];
-    if (reached[r])
+    if (reached(r))
       oriented[on_tree[r]] =
         double(agree[c]) < clearly_opposite_share * double(size[c]) ? -propagated[r] : propagated[r];
   }

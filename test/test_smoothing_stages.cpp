@@ -220,6 +220,50 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
   EXPECT_EQ(solves, 2u) << "each scale solves twice: the second was solved";
 }
 
+TEST(SmoothVotes, APieceWithFewDisagreementsIsSettledByTheFirstScale)
+{
+  // Votes that orient a sphere outward everywhere, judged by its reliable
+  // edges and by pairs of opposite points, on which an outward orientation
+  // always disagrees: up to settled_disagreement_share of the edges the
+  // second scale is not solved, beyond it it is.
+  const Flipped_sphere s = capped_sphere(3000, 16);
+  const std::vector<Point>& points = s.sphere.points;
+  std::vector<Point> contracted;
+  for (const Point& p : points)
+    contracted.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
+  const std::vector<std::size_t> component(points.size(), 0);
+  const auto reliable = internal::reliable_edges(s.neighborhoods.graph, points, s.normals);
+  internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(s.neighborhoods.graph),
+                                                            Direct_traits());
+  const std::vector<double> side =
+    internal::side_votes(s.normals, points, contracted, std::vector<int>(points.size(), 3));
+  const auto solves_with_opposite_pairs = [&](std::size_t pairs) {
+    std::vector<std::pair<std::size_t, std::size_t> > judged(reliable);
+    std::size_t added = 0;
+    for (std::size_t i = 0; i < points.size() && added < pairs; ++i)
+      for (std::size_t j = i + 1; j < points.size() && added < pairs; ++j)
+        if (s.sphere.true_normals[i] * s.sphere.true_normals[j] < -0.99)
+        {
+          judged.emplace_back(i, j);
+          ++added;
+          break;
+        }
+    EXPECT_EQ(added, pairs);
+    const std::vector<double> no_facing_votes;
+    const internal::Smoothing_domain domain{s.neighborhoods.graph, component, 1, judged, s.normals, no_facing_votes};
+    Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
+    std::vector<Vector> oriented;
+    EXPECT_TRUE(internal::smooth_votes(
+      counting, domain, side, 1., {1., 0.01}, [](std::size_t) { return true; }, nullptr, oriented));
+    EXPECT_EQ(outward(oriented, s.sphere), points.size());
+    return counting.solves;
+  };
+  const std::size_t few = std::size_t(internal::settled_disagreement_share * double(reliable.size()));
+  ASSERT_GE(few, 2u);
+  EXPECT_EQ(solves_with_opposite_pairs(few), 2u) << "settled: only the first scale is solved";
+  EXPECT_EQ(solves_with_opposite_pairs(4 * few), 4u) << "not settled: the second scale is solved too";
+}
+
 TEST(SmoothVotes, AThinPlateWhoseSheetsTheGraphLinksKeepsItsVotes)
 {
   // Two sheets 0.02 apart, sampled 0.05 apart: most points have neighbours

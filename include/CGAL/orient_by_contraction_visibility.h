@@ -179,6 +179,8 @@ namespace CGAL {
        \cgalParamDescription{the scales alpha of the weights W(c) = alpha c^2 of the first smoothing
                              (paper, eq. 4) to try; each connected piece keeps the result with the
                              fewest disagreements between neighbours whose normals must agree.
+                             A piece left with at most one such pair in a thousand disagreeing
+                             keeps its result without trying the later scales.
                              `{1.}` is the paper's formulation}
        \cgalParamType{a range of positive `double`, not empty}
        \cgalParamDefault{`{1., 0.01}`}

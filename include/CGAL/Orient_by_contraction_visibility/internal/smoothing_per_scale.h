@@ -45,7 +45,24 @@ struct Smoothing_domain
     add_side_contradictions(facing, input_normals, oriented, component, count);
     return count;
   }
+
+  /// Number of reliable edges per component.
+  std::vector<std::size_t> reliable_edges_per_component() const
+  {
+    std::vector<std::size_t> count(number_of_components, 0);
+    for (const auto& e : must_agree)
+      ++count[component[e.first]];
+    return count;
+  }
 };
+
+/// A piece whose result leaves at most this share of its reliable edges
+/// disagreeing (facing contradictions counted with them) is settled: the
+/// later confidence scales are not solved for it. Over CGAL's meshes (798
+/// cases) a piece so settled by the first scale gained nothing on average
+/// from the second, whose solve costs as much as the first's (doc/tuning.md,
+/// "A piece settled by the first scale").
+constexpr double settled_disagreement_share = 1e-3;
 
 /// Where a component has no decisive majority (majority_regions.h), the
 /// majority step's `candidate` there is replaced by the first smoothing's
@@ -80,9 +97,9 @@ inline void keep_votes_where_no_majority_decides(const Smoothing_domain& domain,
 
 /// Steps 6-7 from the side votes (visibility_voting.h), each standing for
 /// `vote_scale` views (the inverse of the share of the points each view saw),
-/// for each scale of the confidence weights. Once every piece has a result
-/// without disagreement the later scales, which could not replace it, are not
-/// solved. `scale_done(s)` is called after scale s and stops the smoothing
+/// for each scale of the confidence weights. Once every piece is settled
+/// (settled_disagreement_share) the later scales are not solved; a settled
+/// piece keeps its result. `scale_done(s)` is called after scale s and stops the smoothing
 /// (returning false) when it returns false; `first_smoothing` (may be empty)
 /// sees the first scale's N_out before the majority step.
 template <typename Solver>
@@ -100,11 +117,13 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
   // W(c) = alpha c^2 of the vote c * vote_scale the views would have given all together.
   const double vote_weight = vote_scale * vote_scale;
   std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
+  const std::vector<std::size_t> reliable_edges = domain.reliable_edges_per_component();
+  std::vector<char> settled(number_of_components, 0);
   std::vector<Vector> previous_smoothed;
   oriented = input_normals;
   for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
   {
-    if (std::all_of(fewest_disagreements.begin(), fewest_disagreements.end(), [](std::size_t c) { return c == 0; }))
+    if (std::all_of(settled.begin(), settled.end(), [](char c) { return c != 0; }))
     {
       if (!scale_done(s))
         return false;
@@ -129,10 +148,14 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
     std::vector<std::size_t> count = domain.disagreements_and_facing_contradictions(candidate);
     keep_votes_where_no_majority_decides(domain, votes, majority, consistent, candidate, count);
     for (std::size_t i = 0; i < input_normals.size(); ++i)
-      if (count[component[i]] < fewest_disagreements[component[i]])
+      if (!settled[component[i]] && count[component[i]] < fewest_disagreements[component[i]])
         oriented[i] = candidate[i];
     for (std::size_t c = 0; c < number_of_components; ++c)
-      fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
+      if (!settled[c])
+      {
+        fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
+        settled[c] = double(fewest_disagreements[c]) <= settled_disagreement_share * double(reliable_edges[c]);
+      }
     if (!scale_done(s))
       return false;
   }

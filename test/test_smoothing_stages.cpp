@@ -258,8 +258,9 @@ TEST(SmoothVotes, APieceWithFewDisagreementsIsSettledByTheFirstScale)
     EXPECT_EQ(outward(oriented, s.sphere), points.size());
     return counting.solves;
   };
-  const std::size_t few = std::size_t(internal::settled_disagreement_share * double(reliable.size()));
-  ASSERT_GE(few, 2u);
+  // A few more than one: the piece is settled only by the share, not for having no disagreement.
+  const std::size_t few =
+    (std::max)(std::size_t(2), std::size_t(internal::settled_disagreement_share * double(reliable.size())));
   EXPECT_EQ(solves_with_opposite_pairs(few), 2u) << "settled: only the first scale is solved";
   EXPECT_EQ(solves_with_opposite_pairs(4 * few), 4u) << "not settled: the second scale is solved too";
 }

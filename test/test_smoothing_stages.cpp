@@ -185,47 +185,13 @@ struct Counting_solver
   }
 };
 
-TEST(SmoothVotes, LaterScalesAreNotSolvedOnceEveryPieceIsConsistent)
-{
-  // Votes that orient a sphere outward everywhere: the first scale leaves no
-  // disagreement on reliable edges, so the second is not solved.
-  const Flipped_sphere s = capped_sphere(3000, 16);
-  const std::vector<Point>& points = s.sphere.points;
-  std::vector<Point> contracted;
-  for (const Point& p : points)
-    contracted.push_back(CGAL::ORIGIN + 0.98 * (p - CGAL::ORIGIN));
-  std::size_t number_of_components = 0;
-  const std::vector<std::size_t> component = internal::label_components(
-    s.neighborhoods.graph, [](std::size_t, std::size_t) { return true; }, number_of_components);
-  const auto must_agree = internal::reliable_edges(s.neighborhoods.graph, points, s.normals);
-  internal::Screened_laplacian_solver<Direct_traits> direct(internal::combinatorial_laplacian(s.neighborhoods.graph),
-                                                            Direct_traits());
-  const auto smooth = [&](const std::vector<int>& votes, const std::vector<double>& scales, std::size_t& solves) {
-    Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
-    std::vector<Vector> oriented;
-    std::size_t scales_done = 0;
-    const std::vector<double> no_facing_votes;
-    const internal::Smoothing_domain domain{
-      s.neighborhoods.graph, component, number_of_components, must_agree, s.normals, no_facing_votes};
-    EXPECT_TRUE(internal::smooth_votes(
-      counting, domain, internal::side_votes(s.normals, points, contracted, votes), 1., scales,
-      [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
-    EXPECT_EQ(scales_done, scales.size()) << "progress counts every scale, solved or not";
-    solves = counting.solves;
-    return oriented;
-  };
-  std::size_t solves = 0;
-  const std::vector<Vector> consistent = smooth(std::vector<int>(points.size(), 3), {1., 0.01}, solves);
-  EXPECT_EQ(outward(consistent, s.sphere), points.size());
-  EXPECT_EQ(solves, 2u) << "each scale solves twice: the second was solved";
-}
-
-TEST(SmoothVotes, APieceWithFewDisagreementsIsSettledByTheFirstScale)
+TEST(SmoothVotes, LaterScalesAreNotSolvedOncePiecesAreSettled)
 {
   // Votes that orient a sphere outward everywhere, judged by its reliable
   // edges and by pairs of opposite points, on which an outward orientation
-  // always disagrees: up to settled_disagreement_share of the edges the
-  // second scale is not solved, beyond it it is.
+  // always disagrees: with no such pair, or up to
+  // settled_disagreement_share of the edges, the second scale is not
+  // solved; beyond it, it is.
   const Flipped_sphere s = capped_sphere(3000, 16);
   const std::vector<Point>& points = s.sphere.points;
   std::vector<Point> contracted;
@@ -253,14 +219,17 @@ TEST(SmoothVotes, APieceWithFewDisagreementsIsSettledByTheFirstScale)
     const internal::Smoothing_domain domain{s.neighborhoods.graph, component, 1, judged, s.normals, no_facing_votes};
     Counting_solver<internal::Screened_laplacian_solver<Direct_traits> > counting{direct};
     std::vector<Vector> oriented;
+    std::size_t scales_done = 0;
     EXPECT_TRUE(internal::smooth_votes(
-      counting, domain, side, 1., {1., 0.01}, [](std::size_t) { return true; }, nullptr, oriented));
+      counting, domain, side, 1., {1., 0.01}, [&](std::size_t) { return ++scales_done > 0; }, nullptr, oriented));
+    EXPECT_EQ(scales_done, 2u) << "progress counts every scale, solved or not";
     EXPECT_EQ(outward(oriented, s.sphere), points.size());
     return counting.solves;
   };
   // A few more than one: the piece is settled only by the share, not for having no disagreement.
   const std::size_t few =
     (std::max)(std::size_t(2), std::size_t(internal::settled_disagreement_share * double(reliable.size())));
+  EXPECT_EQ(solves_with_opposite_pairs(0), 2u) << "no disagreement: each scale solves twice, the first only";
   EXPECT_EQ(solves_with_opposite_pairs(few), 2u) << "settled: only the first scale is solved";
   EXPECT_EQ(solves_with_opposite_pairs(4 * few), 4u) << "not settled: the second scale is solved too";
 }

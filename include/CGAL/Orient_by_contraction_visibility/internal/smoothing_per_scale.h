@@ -60,8 +60,9 @@ struct Smoothing_domain
 /// disagreeing (facing contradictions counted with them) is settled: the
 /// later confidence scales are not solved for it. Over CGAL's meshes (798
 /// cases) a piece so settled by the first scale gained nothing on average
-/// from the second, whose solve costs as much as the first's (doc/tuning.md,
-/// "A piece settled by the first scale").
+/// from the second, whose weakly screened solve takes two to four times as
+/// long as the first's at 0.5 % noise (doc/tuning.md, "A piece settled by the
+/// first scale").
 constexpr double settled_disagreement_share = 1e-3;
 
 /// Where a component has no decisive majority (majority_regions.h), the
@@ -99,9 +100,9 @@ inline void keep_votes_where_no_majority_decides(const Smoothing_domain& domain,
 /// `vote_scale` views (the inverse of the share of the points each view saw),
 /// for each scale of the confidence weights. Once every piece is settled
 /// (settled_disagreement_share) the later scales are not solved; a settled
-/// piece keeps its result. `scale_done(s)` is called after scale s and stops the smoothing
-/// (returning false) when it returns false; `first_smoothing` (may be empty)
-/// sees the first scale's N_out before the majority step.
+/// piece keeps its result. `scale_done(s)` is called after scale s and stops
+/// the smoothing (returning false) when it returns false; `first_smoothing`
+/// (may be empty) sees the first scale's N_out before the majority step.
 template <typename Solver>
 bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vector<double>& votes,
                   double vote_scale, const std::vector<double>& confidence_weight_scales,

@@ -119,12 +119,22 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
   const double vote_weight = vote_scale * vote_scale;
   std::vector<std::size_t> fewest_disagreements(number_of_components, std::size_t(-1));
   const std::vector<std::size_t> reliable_edges = domain.reliable_edges_per_component();
-  std::vector<char> settled(number_of_components, 0);
+  // No piece is settled before the first scale (its count starts above any
+  // share of its edges), and a settled piece's count no longer changes.
+  const auto settled = [&](std::size_t c) {
+    return double(fewest_disagreements[c]) <= settled_disagreement_share * double(reliable_edges[c]);
+  };
+  const auto all_settled = [&] {
+    for (std::size_t c = 0; c < number_of_components; ++c)
+      if (!settled(c))
+        return false;
+    return true;
+  };
   std::vector<Vector> previous_smoothed;
   oriented = input_normals;
   for (std::size_t s = 0; s < confidence_weight_scales.size(); ++s)
   {
-    if (std::all_of(settled.begin(), settled.end(), [](char c) { return c != 0; }))
+    if (all_settled())
     {
       if (!scale_done(s))
         return false;
@@ -149,14 +159,11 @@ bool smooth_votes(Solver& solver, const Smoothing_domain& domain, const std::vec
     std::vector<std::size_t> count = domain.disagreements_and_facing_contradictions(candidate);
     keep_votes_where_no_majority_decides(domain, votes, majority, consistent, candidate, count);
     for (std::size_t i = 0; i < input_normals.size(); ++i)
-      if (!settled[component[i]] && count[component[i]] < fewest_disagreements[component[i]])
+      if (!settled(component[i]) && count[component[i]] < fewest_disagreements[component[i]])
         oriented[i] = candidate[i];
     for (std::size_t c = 0; c < number_of_components; ++c)
-      if (!settled[c])
-      {
+      if (!settled(c))
         fewest_disagreements[c] = (std::min)(fewest_disagreements[c], count[c]);
-        settled[c] = double(fewest_disagreements[c]) <= settled_disagreement_share * double(reliable_edges[c]);
-      }
     if (!scale_done(s))
       return false;
   }

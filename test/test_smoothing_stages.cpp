@@ -229,9 +229,11 @@ TEST(SmoothVotes, LaterScalesAreNotSolvedOncePiecesAreSettled)
   // A few more than one: the piece is settled only by the share, not for having no disagreement.
   const std::size_t few =
     (std::max)(std::size_t(2), std::size_t(internal::settled_disagreement_share * double(reliable.size())));
-  EXPECT_EQ(solves_with_opposite_pairs(0), 2u) << "no disagreement: each scale solves twice, the first only";
-  EXPECT_EQ(solves_with_opposite_pairs(few), 2u) << "settled: only the first scale is solved";
-  EXPECT_EQ(solves_with_opposite_pairs(4 * few), 4u) << "not settled: the second scale is solved too";
+  EXPECT_EQ(solves_with_opposite_pairs(0), 2u)
+    << "no disagreement: only the first scale is solved (its two smoothings)";
+  EXPECT_EQ(solves_with_opposite_pairs(few), 2u) << "settled: only the first scale is solved (its two smoothings)";
+  EXPECT_EQ(solves_with_opposite_pairs(4 * few), 4u)
+    << "not settled: the second scale is solved too (two smoothings each)";
 }
 
 TEST(SmoothVotes, AThinPlateWhoseSheetsTheGraphLinksKeepsItsVotes)

@@ -44,9 +44,13 @@ int main(int argc, char* argv[])
                                               CGAL::parameters::point_map(Point_map()).normal_map(Normal_map()));
 
   /// [Orient then reconstruct]
-  points.erase(CGAL::orient_by_contraction_visibility<Concurrency_tag>(
-                 points, CGAL::parameters::point_map(Point_map()).normal_map(Normal_map())),
-               points.end());
+  // Poisson reconstructs closed surfaces: saying so, no piece is read as an open sheet, and thin
+  // parts under noise keep both their faces.
+  const auto closed_surfaces = CGAL::parameters::orientation_parameters()
+                                 .point_map(Point_map())
+                                 .normal_map(Normal_map())
+                                 .assume_closed_surfaces(true);
+  points.erase(CGAL::orient_by_contraction_visibility<Concurrency_tag>(points, closed_surfaces), points.end());
   std::cout << points.size() << " points oriented" << std::endl;
 
   // Poisson with CGAL's default criteria; spacing over 6 neighbours (1 ring).

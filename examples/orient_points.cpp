@@ -272,6 +272,8 @@ private:
               o_.sensor_properties[2];
     else if (!o_.scan_index_property.empty())
       text += ", the scanner of each point numbered by " + o_.scan_index_property;
+    if (o_.closed_surfaces)
+      text += ", every surface closed";
     if (oriented_ > 0)
       text += " (" + std::to_string(voted) + " points got a non-zero vote)";
     return text;

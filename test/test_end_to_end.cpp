@@ -94,6 +94,20 @@ TEST(EndToEnd, ASparseThinPlateKeepsItsTwoSheetsApart)
   EXPECT_GE(outward_after_orientation(plate), 0.97);
 }
 
+TEST(EndToEnd, ANoisyThinPlateSaidClosedKeepsItsTwoSheetsApart)
+{
+  // Noise of 0.5 % of the diagonal moves each point 0.014, the sheets are 0.04 apart: their two layers
+  // nearly touch, a single layer over the plate as far as anything in the points can tell, and by default
+  // the plate comes out on one side as an open sheet would (50 % outward). Said closed, the views tell its
+  // top from its bottom.
+  shapes::Sample plate = shapes::plate(10000, 0.04, 91);
+  ground_truth::add_fixed_distance_noise(plate, 0.005, 91);
+  const std::vector<Vector_3> closed =
+    orienters::contraction_visibility(plate.points, ground_truth::pca_normals(plate.points, 18), nullptr,
+                                      CGAL::parameters::orientation_parameters().assume_closed_surfaces(true));
+  EXPECT_GE(ground_truth::outward_share(closed, plate.true_normals), 0.85);
+}
+
 TEST(EndToEnd, ANoisyOpenSheetThatTheViewpointsDoNotDecideIsPropagated)
 {
   // Noise larger than the sampling step: each point's votes follow the noise

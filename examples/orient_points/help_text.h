@@ -119,6 +119,11 @@ Orientation:
                              numbers each point's scanner among the lines of
                              --viewpoints-file, the first 0: each point gets
                              the side of its normal that faces its own scanner
+  --closed                   every piece of INPUT samples a closed surface
+                             (an object to reconstruct): with the cube, no
+                             piece is taken for an open sheet, so a closed
+                             part thinner than the noise keeps both faces;
+                             wrong for terrains, facades, one-sided scans
   --hpr-exponent G           hidden point removal radius R = max|q| * 10^G
                              (default @G@; 0 < G <= 100)
   --normal-offset D          0: the views compare each point with its

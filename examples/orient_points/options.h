@@ -48,6 +48,7 @@ struct Options
   std::string viewpoints_file;
   std::array<std::string, 3> sensor_properties; // empty names: none
   std::string scan_index_property;              // empty: none
+  bool closed_surfaces = CGAL::Orient_by_contraction_visibility::Defaults::assume_closed_surfaces;
   double hpr_exponent = CGAL::Orient_by_contraction_visibility::Defaults::hpr_radius_exponent;
   double normal_offset = CGAL::Orient_by_contraction_visibility::Defaults::normal_offset;
   double attraction_weight = CGAL::Orient_by_contraction_visibility::Defaults::attraction_weight;
@@ -287,6 +288,11 @@ inline Options parse_options(int argc, char** argv)
       if (o.scan_index_property.empty())
         throw Error("--scan-index-property expects the name of a property of INPUT");
     }
+    else if (name == "--closed")
+    {
+      flag();
+      o.closed_surfaces = true;
+    }
     else if (name == "--hpr-exponent")
     {
       o.hpr_exponent = parse_double(name, next());
@@ -437,14 +443,18 @@ inline Options parse_options(int argc, char** argv)
     throw Error("--scan-index-property needs --viewpoints-file, whose lines are the positions it numbers");
   if (!o.scan_index_property.empty() && !o.sensor_properties[0].empty())
     throw Error("give either --sensor-properties or --scan-index-property, not both");
+  if (o.closed_surfaces && (!o.viewpoints_file.empty() || !o.sensor_properties[0].empty()))
+    throw Error("--closed applies to the cube's viewpoints: with scanner positions no piece is taken for an open "
+                "sheet");
   const bool cv_options = given_neighbors || given_viewpoints || !o.viewpoints_file.empty() || given_weights ||
                           o.contraction_weight || given_solved_points || !o.sensor_properties[0].empty() ||
-                          !o.scan_index_property.empty();
+                          !o.scan_index_property.empty() || o.closed_surfaces;
   if (o.method != Method::contraction_visibility)
   {
     if (cv_options)
-      throw Error("--neighbors, --viewpoints(-file), --sensor-properties, --scan-index-property, --hpr-exponent, "
-                  "--normal-offset, --solved-points and the weights apply to --method contraction-visibility only");
+      throw Error("--neighbors, --viewpoints(-file), --sensor-properties, --scan-index-property, --closed, "
+                  "--hpr-exponent, --normal-offset, --solved-points and the weights apply to --method "
+                  "contraction-visibility only");
     if (o.confidence)
       throw Error("--confidence needs --method contraction-visibility (the votes come from it)");
   }

@@ -62,6 +62,7 @@ void with_orienter_parameters(const Options& o, const std::vector<Point>& scanne
                     .hpr_radius_exponent(o.hpr_exponent)
                     .confidence_weight_scales(o.confidence_scales)
                     .maximum_number_of_solved_points(o.solved_points)
+                    .assume_closed_surfaces(o.closed_surfaces)
                     .callback(callback);
   const auto with_sensors = [&](const auto& chain) {
     if (sensors.empty())

@@ -143,6 +143,19 @@ namespace CGAL {
        \cgalParamType{`std::size_t`: 6, 14 or 26}
        \cgalParamDefault{14}
      \cgalParamNEnd
+     \cgalParamNBegin{assume_closed_surfaces}
+       \cgalParamDescription{with the viewcube (no `viewpoints`, no `viewpoint_map`), whether every
+                             connected piece samples a closed surface, as the paper assumes. By default
+                             a piece that the viewcube sees from both sides, or that lies flat in one
+                             layer, is taken for an open sheet and comes out on one side. A closed shape
+                             thinner than its noise looks the same, so it loses its bottom face: the
+                             closed 1 x 1 x 0.02 plate at 1 % noise (50K points) comes out 52.65 %
+                             outward by default and 78.06 % with `true`. Give `true` for closed objects
+                             (before a Poisson reconstruction, for instance), never for terrains, facades
+                             or one-sided scans (doc/tuning.md, "What a cell's heights can tell")}
+       \cgalParamType{`bool`}
+       \cgalParamDefault{`false`}
+     \cgalParamNEnd
      \cgalParamNBegin{viewpoint_map}
        \cgalParamDescription{a property map associating with each point the position of the sensor
                              that acquired it, in the points' own coordinates (E57 and many PLY

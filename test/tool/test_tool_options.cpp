@@ -119,6 +119,10 @@ const Error_row option_error_rows[] = {
    "give either --sensor-properties or --scan-index-property, not both"},
   {"scan_index_with_mst", "--method mst --viewpoints-file views.xyz --scan-index-property scan",
    "apply to --method contraction-visibility only"},
+  {"closed_with_scanners", "--closed --viewpoints-file views.xyz", "--closed applies to the cube's viewpoints"},
+  {"closed_with_sensors", "--closed --sensor-properties sx,sy,sz", "--closed applies to the cube's viewpoints"},
+  {"closed_with_mst", "--method mst --closed", "apply to --method contraction-visibility only"},
+  {"closed_with_a_value", "--closed=yes", "--closed takes no value"},
   {"normals_unknown", "--normals magic", "--normals must be jet, pca or input"},
   {"method_unknown", "--method magic", "--method must be"},
   {"mst_option_with_cv", "--mst-neighbors 12", "--mst-neighbors applies to --method mst only"},
@@ -198,7 +202,8 @@ std::string describe(const op::Options& o)
      << "\nmethod=" << int(o.method) << "\nneighbors=" << o.neighbors << "\nviewpoint_count=" << o.viewpoint_count
      << "\nviewpoints_file=" << o.viewpoints_file << "\nsensor_properties=" << o.sensor_properties[0] << ";"
      << o.sensor_properties[1] << ";" << o.sensor_properties[2] << "\nscan_index_property=" << o.scan_index_property
-     << "\nhpr_exponent=" << o.hpr_exponent << "\nattraction_weight=" << o.attraction_weight
+     << "\nclosed_surfaces=" << o.closed_surfaces << "\nhpr_exponent=" << o.hpr_exponent
+     << "\nattraction_weight=" << o.attraction_weight
      << "\ncontraction_weight=" << optional_number(o.contraction_weight) << "\nconfidence_scales=";
   for (double a : o.confidence_scales)
     os << a << ";";
@@ -252,6 +257,7 @@ const Parsed_row parsed_rows[] = {
      o.confidence_scales = {0.5, 2.};
      o.solved_points = 800;
    }},
+  {"closed", "in.xyz -o out.ply --closed", [](op::Options& o) { o.closed_surfaces = true; }},
   {"solved_points_all", "in.xyz -o out.ply --solved-points all",
    [](op::Options& o) { o.solved_points = (std::numeric_limits<std::size_t>::max)(); }},
   {"viewpoints_file", "in.xyz -o out.ply --viewpoints-file views.xyz",

@@ -44,6 +44,7 @@ enum viewpoint_agreement_threshold_t { viewpoint_agreement_threshold };
 enum view_sample_share_t { view_sample_share };
 enum viewpoint_map_t { viewpoint_map };
 enum number_of_viewcube_viewpoints_t { number_of_viewcube_viewpoints };
+enum assume_closed_surfaces_t { assume_closed_surfaces };
 
 } // namespace internal_np
 
@@ -114,6 +115,7 @@ struct Orientation_named_parameters : Named_function_parameters<T, Tag, Base>
   CGAL_add_named_parameter(viewpoint_map_t, viewpoint_map, viewpoint_map)
   CGAL_add_named_parameter(number_of_viewcube_viewpoints_t, number_of_viewcube_viewpoints,
                            number_of_viewcube_viewpoints)
+  CGAL_add_named_parameter(assume_closed_surfaces_t, assume_closed_surfaces, assume_closed_surfaces)
 #undef CGAL_add_named_parameter
 };
 
@@ -168,6 +170,7 @@ CGAL_add_orientation_parameter(viewpoint_agreement_threshold_t, viewpoint_agreem
 CGAL_add_orientation_parameter(view_sample_share_t, view_sample_share)
 CGAL_add_orientation_parameter(viewpoint_map_t, viewpoint_map)
 CGAL_add_orientation_parameter(number_of_viewcube_viewpoints_t, number_of_viewcube_viewpoints)
+CGAL_add_orientation_parameter(assume_closed_surfaces_t, assume_closed_surfaces)
 #undef CGAL_add_orientation_parameter
 
 } // namespace parameters

@@ -183,8 +183,10 @@ bool orient_normalized(const std::vector<Point>& points, const std::vector<Vecto
   const bool check_undecided = settings.viewpoint_agreement_threshold > 0. && viewpoints.size() >= 2;
   std::vector<std::vector<int> > group_votes;
   const double sample_share = view_share(points.size(), settings.view_sample_share);
-  // Without scanner positions, pieces that the viewcube sees from both sides are voted from one side.
-  const bool find_open_pieces = !visibility.viewpoints_are_scanners && visibility.sensors.empty();
+  // Without scanner positions, pieces that the viewcube sees from both sides are voted from one side,
+  // unless the caller says that every surface is closed.
+  const bool find_open_pieces =
+    !settings.assume_closed_surfaces && !visibility.viewpoints_are_scanners && visibility.sensors.empty();
   std::optional<Sides_seen> sides_seen;
   if (find_open_pieces)
     sides_seen.emplace(points, input_normals, neighborhoods.graph, component, number_of_components, viewpoints);

@@ -48,6 +48,9 @@ struct Defaults
   /// 1: every view sees every point, as in the paper; "Samples of the views".
   static constexpr double view_sample_share = 1.;
   static constexpr std::size_t number_of_viewcube_viewpoints = 14; // Section 3.2
+  /// false: the viewcube looks for open sheets too, which a closed shape
+  /// thinner than the noise resembles; "What a cell's heights can tell".
+  static constexpr bool assume_closed_surfaces = false;
 };
 
 namespace internal {
@@ -93,6 +96,7 @@ struct Settings
   double view_sample_share = Defaults::view_sample_share;
   std::vector<double> confidence_weight_scales = Defaults::confidence_weight_scales();
   std::size_t maximum_number_of_solved_points = Defaults::maximum_number_of_solved_points;
+  bool assume_closed_surfaces = Defaults::assume_closed_surfaces;
   Progress progress;
   Stage_observer observe;
 };
@@ -208,6 +212,8 @@ Settings read_settings(const NamedParameters& np)
                                        Defaults::maximum_number_of_solved_points);
   static_assert(std::is_integral<decltype(solved)>::value, "maximum_number_of_solved_points is an integer");
   s.maximum_number_of_solved_points = read_count(solved, "maximum_number_of_solved_points");
+  s.assume_closed_surfaces =
+    bool(choose_parameter(get_parameter(np, internal_np::assume_closed_surfaces), s.assume_closed_surfaces));
   s.progress.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
   s.observe = choose_parameter(get_parameter(np, internal_np::stage_observer), Stage_observer());
   const std::string error = settings_error(s);

@@ -134,6 +134,8 @@ inline Orientation_named_parameters<bool, internal_np::all_default_t> orientatio
 /// \ingroup PkgOrientByContractionVisibility
 /// Continues a chain of CGAL's named parameters with this package's:
 /// `orientation_parameters(point_set.parameters()).viewpoints(v)`.
+/// \param chain a chain of CGAL's named parameters, such as a
+/// `Point_set_3`'s `parameters()`.
 /// \return the same parameters, as a chain that also holds this package's
 /// named parameters as member functions.
 template <typename T, typename Tag, typename Base>

@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Random.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -41,7 +42,10 @@ inline void check_reconstructible(const std::vector<Point>& points, const std::s
 /// approximation distance `sm_distance` (times `spacing`) a parameter, plus
 /// the check it lacks: when the surface mesher finds no facet, CGAL's
 /// facets_in_complex_2_to_triangle_mesh() reads an empty set and crashes;
-/// here the reconstruction fails instead.
+/// here the reconstruction fails instead. The mesher starts from random
+/// points of CGAL's default generator, which is seeded by the clock: it is
+/// seeded here, so that the same points give the same surface (the same
+/// vertices and faces; the file may list the faces in another order).
 template <typename PointRange, typename PointMap, typename NormalMap>
 inline bool poisson_reconstruction(const PointRange& points, PointMap point_map, NormalMap normal_map,
                                    CGAL::Surface_mesh<Point>& mesh, double spacing, double sm_distance)
@@ -66,6 +70,7 @@ inline bool poisson_reconstruction(const PointRange& points, PointMap point_map,
                                                                       sm_distance * spacing);
   Triangulation triangulation;
   C2t3 c2t3(triangulation);
+  CGAL::get_default_random() = CGAL::Random(0);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_with_boundary_tag());
   if (triangulation.number_of_vertices() == 0 || c2t3.number_of_facets() == 0)
     return false;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -81,6 +82,53 @@ TEST(IncompleteCholesky, IsTheCholeskyFactorWhereTheFactorHasNoFill)
     b(i) = off(random);
   const Eigen::VectorXd exact = Eigen::SimplicialLLT<Sparse>(matrix).solve(b);
   EXPECT_LT((factor.solve(b) - exact).norm(), 1e-12 * exact.norm());
+}
+
+TEST(IncompleteCholesky, IsTheTextbookZeroFillFactorBitForBit)
+{
+  // The factor against IC(0) written the textbook way, left-looking on a
+  // dense copy: column j loses L_ik L_jk from each earlier column k, in the
+  // order of k, at the entries (i, j) of the matrix's pattern, then is scaled
+  // by its pivot. Each entry of the factor receives the same operations in
+  // the same order, so the values are the same bit for bit.
+  const Flipped_sphere s = capped_sphere(1200, 24);
+  const Sparse matrix = screened_system(s);
+  internal::Zero_fill_incomplete_cholesky factor;
+  factor.compute(matrix);
+  ASSERT_EQ(factor.info(), Eigen::Success);
+  const int n = int(matrix.rows());
+  std::vector<double> scale(static_cast<std::size_t>(n));
+  std::vector<double> l(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0.);
+  std::vector<char> in_pattern(l.size(), 0);
+  const auto at = [n](int i, int j) { return std::size_t(i) * std::size_t(n) + std::size_t(j); };
+  for (int j = 0; j < n; ++j)
+    scale[std::size_t(j)] = 1. / std::sqrt(matrix.coeff(j, j));
+  for (int j = 0; j < n; ++j)
+    for (Sparse::InnerIterator it(matrix, j); it; ++it)
+      if (it.row() >= j)
+      {
+        l[at(int(it.row()), j)] = scale[std::size_t(it.row())] * it.value() * scale[std::size_t(j)];
+        in_pattern[at(int(it.row()), j)] = 1;
+      }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int k = 0; k < j; ++k)
+      if (in_pattern[at(j, k)])
+        for (int i = j; i < n; ++i)
+          if (in_pattern[at(i, j)] && in_pattern[at(i, k)])
+            l[at(i, j)] -= l[at(i, k)] * l[at(j, k)];
+    const double root = std::sqrt(l[at(j, j)] + factor.shift());
+    l[at(j, j)] = root;
+    for (int i = j + 1; i < n; ++i)
+      if (in_pattern[at(i, j)])
+        l[at(i, j)] /= root;
+  }
+  const Sparse& ours = factor.factor();
+  std::size_t entries = 0;
+  for (int j = 0; j < n; ++j)
+    for (Sparse::InnerIterator it(ours, j); it; ++it, ++entries)
+      ASSERT_EQ(it.value(), l[at(int(it.row()), j)]) << "entry (" << it.row() << ", " << j << ")";
+  EXPECT_EQ(entries, std::size_t(std::count(in_pattern.begin(), in_pattern.end(), 1)));
 }
 
 TEST(IncompleteCholesky, PreconditionsTheScreenedSystemsOfASurface)

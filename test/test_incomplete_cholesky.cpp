@@ -131,6 +131,30 @@ TEST(IncompleteCholesky, IsTheTextbookZeroFillFactorBitForBit)
   EXPECT_EQ(entries, std::size_t(std::count(in_pattern.begin(), in_pattern.end(), 1)));
 }
 
+TEST(IncompleteCholesky, SolvesAsEigensTriangularSolvesBitForBit)
+{
+  // S (L L^T)^-1 S b against Eigen's sparse triangular solves with the same
+  // factor: the forward solve goes by the rows of L, Eigen's by its columns,
+  // with the same operations on each entry in the same order.
+  const Flipped_sphere s = capped_sphere(3000, 25);
+  const Sparse matrix = screened_system(s);
+  internal::Zero_fill_incomplete_cholesky factor;
+  factor.compute(matrix);
+  ASSERT_EQ(factor.info(), Eigen::Success);
+  const Eigen::VectorXd b = internal::to_rows(s.normals).col(0);
+  Eigen::VectorXd scale(b.size()), by_eigen(b.size());
+  for (Eigen::Index i = 0; i < b.size(); ++i)
+  {
+    scale(i) = 1. / std::sqrt(matrix.coeff(i, i));
+    by_eigen(i) = scale(i) * b(i);
+  }
+  factor.factor().triangularView<Eigen::Lower>().solveInPlace(by_eigen);
+  factor.factor().transpose().triangularView<Eigen::Upper>().solveInPlace(by_eigen);
+  const Eigen::VectorXd ours = factor.solve(b);
+  for (Eigen::Index i = 0; i < b.size(); ++i)
+    ASSERT_EQ(ours(i), by_eigen(i) * scale(i)) << i;
+}
+
 TEST(IncompleteCholesky, PreconditionsTheScreenedSystemsOfASurface)
 {
   const Flipped_sphere s = capped_sphere(4000, 22);

@@ -58,6 +58,7 @@ public:
       Eigen::Index written = 0;
       if (factorize_with_shift(lookup, written))
       {
+        copy_to_rows();
         m_info = Eigen::Success;
         return *this;
       }
@@ -98,27 +99,31 @@ public:
       for (std::size_t c = 0; c < Columns; ++c)
         x[c][i] = m_scale(i) * b[c][i];
     }
-    // L y = S b by columns of L, each column's first entry its diagonal; a
-    // zero entry of y updates nothing, as Eigen skips it.
+    // L y = S b by rows of L: y_i loses y_k L_ik for each k < i of its row,
+    // in the order of k, then is divided by L_ii. These are the operations of
+    // Eigen's solve by columns, in its order on each y_i, with the sums kept
+    // in registers instead of scattered through memory: 0.09 -> 0.06 s for
+    // the 80 iterations of the second confidence scale on armadillo 50K at 1 %
+    // noise. Where Eigen skips a zero y_k, this subtracts 0 * L_ik, which
+    // changes no value (at most the sign of a zero).
+    const double* row_value = m_row_value.data();
+    const int* row_column = m_row_column.data();
+    const int* row_start = m_row_start.data();
     for (Eigen::Index i = 0; i < n; ++i)
     {
       std::array<double, Columns> y;
-      std::array<bool, Columns> nonzero;
 #pragma GCC unroll 3
       for (std::size_t c = 0; c < Columns; ++c)
-      {
-        nonzero[c] = x[c][i] != 0.;
-        if (nonzero[c])
-          x[c][i] /= value[start[i]];
         y[c] = x[c][i];
-      }
-      for (int a = start[i] + 1; a < start[i + 1]; ++a)
+      for (int a = row_start[i]; a < row_start[i + 1]; ++a)
       {
 #pragma GCC unroll 3
         for (std::size_t c = 0; c < Columns; ++c)
-          if (nonzero[c])
-            x[c][row[a]] -= y[c] * value[a];
+          y[c] -= x[c][row_column[a]] * row_value[a];
       }
+#pragma GCC unroll 3
+      for (std::size_t c = 0; c < Columns; ++c)
+        x[c][i] = y[c] != 0. ? y[c] / value[start[i]] : y[c];
     }
     // L^T z = y by rows of L^T (the columns of L), from the last.
     for (Eigen::Index i = n; i-- > 0;)
@@ -191,7 +196,46 @@ private:
     }
     m_factor.finalize();
     scale_columns(matrix, n);
+    rows_of_the_pattern();
     return true;
+  }
+
+  /// The columns of the strictly lower entries of m_factor's pattern by
+  /// rows, each row's in increasing order, and where each row starts.
+  void rows_of_the_pattern()
+  {
+    const Eigen::Index n = m_factor.cols();
+    const int* row = m_factor.innerIndexPtr();
+    const int* start = m_factor.outerIndexPtr();
+    m_row_start.assign(std::size_t(n) + 1, 0);
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (int a = start[j] + 1; a < start[j + 1]; ++a)
+        ++m_row_start[std::size_t(row[a]) + 1];
+    for (Eigen::Index i = 0; i < n; ++i)
+      m_row_start[std::size_t(i) + 1] += m_row_start[std::size_t(i)];
+    m_row_column.resize(std::size_t(m_row_start.back()));
+    m_row_value.resize(m_row_column.size());
+    walk_by_rows([&](int t, int, int j) { m_row_column[std::size_t(t)] = j; });
+  }
+
+  /// The strictly lower values of m_factor into their rows.
+  void copy_to_rows()
+  {
+    const double* value = m_factor.valuePtr();
+    walk_by_rows([&](int t, int a, int) { m_row_value[std::size_t(t)] = value[a]; });
+  }
+
+  /// visit(t, a, j) for each strictly lower entry a of m_factor, in column j,
+  /// and t, its place in the rows: the columns in order, so each row's in order.
+  template <typename Visit>
+  void walk_by_rows(const Visit& visit) const
+  {
+    const int* row = m_factor.innerIndexPtr();
+    const int* start = m_factor.outerIndexPtr();
+    std::vector<int> next(m_row_start.begin(), m_row_start.end() - 1);
+    for (Eigen::Index j = 0; j < m_factor.cols(); ++j)
+      for (int a = start[j] + 1; a < start[j + 1]; ++a)
+        visit(next[std::size_t(row[a])]++, a, int(j));
   }
 
   /// The values of the first `count` columns of m_factor: those of S A S.
@@ -264,6 +308,9 @@ private:
   }
 
   Sparse_matrix m_factor;
+  // The strictly lower part of m_factor by rows, for the solve by rows.
+  std::vector<int> m_row_start, m_row_column;
+  std::vector<double> m_row_value;
   Eigen::VectorXd m_scale;
   double m_shift = 0.;
   Eigen::ComputationInfo m_info = Eigen::Success;

@@ -45,6 +45,20 @@ Sparse screened_system(const Flipped_sphere& s)
   return matrix;
 }
 
+/// The screened system of a capped sphere of `points` points and its zero-fill factor.
+struct Factored_system
+{
+  Flipped_sphere sphere;
+  Sparse matrix;
+  internal::Zero_fill_incomplete_cholesky factor;
+
+  Factored_system(std::size_t points, unsigned seed)
+    : sphere(capped_sphere(points, seed)), matrix(screened_system(sphere))
+  {
+    factor.compute(matrix);
+  }
+};
+
 template <typename Preconditioner>
 Eigen::Index iterations_to(const Sparse& matrix, const Eigen::VectorXd& b, double tolerance, Eigen::VectorXd& x)
 {
@@ -91,10 +105,9 @@ TEST(IncompleteCholesky, IsTheTextbookZeroFillFactorBitForBit)
   // order of k, at the entries (i, j) of the matrix's pattern, then is scaled
   // by its pivot. Each entry of the factor receives the same operations in
   // the same order, so the values are the same bit for bit.
-  const Flipped_sphere s = capped_sphere(1200, 24);
-  const Sparse matrix = screened_system(s);
-  internal::Zero_fill_incomplete_cholesky factor;
-  factor.compute(matrix);
+  const Factored_system system(1200, 24);
+  const Sparse& matrix = system.matrix;
+  const internal::Zero_fill_incomplete_cholesky& factor = system.factor;
   ASSERT_EQ(factor.info(), Eigen::Success);
   const int n = int(matrix.rows());
   std::vector<double> scale(static_cast<std::size_t>(n));
@@ -136,12 +149,11 @@ TEST(IncompleteCholesky, SolvesAsEigensTriangularSolvesBitForBit)
   // S (L L^T)^-1 S b against Eigen's sparse triangular solves with the same
   // factor: the forward solve goes by the rows of L, Eigen's by its columns,
   // with the same operations on each entry in the same order.
-  const Flipped_sphere s = capped_sphere(3000, 25);
-  const Sparse matrix = screened_system(s);
-  internal::Zero_fill_incomplete_cholesky factor;
-  factor.compute(matrix);
+  const Factored_system system(3000, 25);
+  const Sparse& matrix = system.matrix;
+  const internal::Zero_fill_incomplete_cholesky& factor = system.factor;
   ASSERT_EQ(factor.info(), Eigen::Success);
-  const Eigen::VectorXd b = internal::to_rows(s.normals).col(0);
+  const Eigen::VectorXd b = internal::to_rows(system.sphere.normals).col(0);
   Eigen::VectorXd scale(b.size()), by_eigen(b.size());
   for (Eigen::Index i = 0; i < b.size(); ++i)
   {
@@ -175,16 +187,14 @@ TEST(IncompleteCholesky, AFactorAfterBreakdownsIsTheFactorOfItsShift)
   // only the columns a breakdown wrote are scaled again before the next
   // attempt. The same matrix factorised again starts from the shift that
   // worked, without a breakdown: the same factor, bit for bit.
-  const Flipped_sphere s = capped_sphere(4000, 22);
-  const Sparse matrix = screened_system(s);
-  const Eigen::VectorXd b = internal::to_rows(s.normals).col(2);
-  internal::Zero_fill_incomplete_cholesky factor;
-  factor.compute(matrix);
+  Factored_system system(4000, 22);
+  const Eigen::VectorXd b = internal::to_rows(system.sphere.normals).col(2);
+  internal::Zero_fill_incomplete_cholesky& factor = system.factor;
   ASSERT_EQ(factor.info(), Eigen::Success);
   ASSERT_GT(factor.shift(), 0.) << "no breakdown: the test needs one";
   const Eigen::VectorXd after_breakdowns = factor.solve(b);
   const double shift = factor.shift();
-  factor.compute(matrix);
+  factor.compute(system.matrix);
   ASSERT_EQ(factor.shift(), shift);
   const Eigen::VectorXd at_once = factor.solve(b);
   for (Eigen::Index i = 0; i < b.size(); ++i)

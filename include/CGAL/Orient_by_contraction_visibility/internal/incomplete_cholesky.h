@@ -102,7 +102,7 @@ public:
     // L y = S b by rows of L: y_i loses y_k L_ik for each k < i of its row,
     // in the order of k, then is divided by L_ii. These are the operations of
     // Eigen's solve by columns, in its order on each y_i, with the sums kept
-    // in registers instead of scattered through memory: 0.09 -> 0.06 s for
+    // in registers instead of scattered through memory: 0.08 -> 0.05 s for
     // the 80 iterations of the second confidence scale on armadillo 50K at 1 %
     // noise. Where Eigen skips a zero y_k, this subtracts 0 * L_ik, which
     // changes no value (at most the sign of a zero).
@@ -264,10 +264,10 @@ private:
   /// column j of its pattern: entry (i, j) loses L_ik L_jk. Each column j is
   /// walked, and L_ik is looked up through `lookup`, set once per column k;
   /// a row i that column k lacks reads L_ik = 0 and loses 0, which leaves
-  /// the entry's value as it was. Without a branch on the lookup the factorisation
-  /// takes half the time (armadillo 50K at 1 % noise: 0.04 -> 0.02 s), and
-  /// every entry receives the same updates in the same order: the factor is
-  /// the same bit for bit. `lookup.slot` is all 0 on entry and on return.
+  /// the entry's value as it was. Without a branch on the lookup the
+  /// factorisation takes half the time (armadillo 50K at 1 % noise: 0.04 ->
+  /// 0.02 s), and every entry receives the same updates in the same order:
+  /// the factor is the same bit for bit. `lookup.slot` is all 0 on entry and on return.
   /// `written` receives the number of leading columns whose values it
   /// changed: all of them, or up to the last column updated before a pivot
   /// at or below zero, where it stops and returns false.

@@ -355,6 +355,64 @@ TEST(SolvedSubset, CarriedSignsFollowTheSolvedPointsAcrossNearbySheets)
   EXPECT_EQ(from_reversed_votes, votes);
 }
 
+TEST(SolvedSubset, CarriedSignsAndVotesAreThoseOfTheRuleByBruteForce)
+{
+  // carry_orientation()'s rule computed over every solved point: the 2k
+  // nearest, the k/2 of them nearest by eq. 3 (ties by the point's index),
+  // the sign of their summed agreements weighted by 1 - D, the vote of the first.
+  const shapes::Sample s = shapes::sphere(6000, Point(0, 0, 0), 0.8, 35);
+  std::mt19937 random(36);
+  std::vector<Vector> unoriented;
+  for (const Vector& n : s.true_normals)
+    unoriented.push_back(random() % 2 ? n : -n);
+  const std::vector<std::size_t> solved = internal::solved_subset(coordinates_of(s.points), 600);
+  std::vector<Vector> solved_oriented;
+  std::vector<int> solved_votes;
+  for (std::size_t t = 0; t < solved.size(); ++t)
+  {
+    solved_oriented.push_back(t % 5 ? s.true_normals[solved[t]] : -s.true_normals[solved[t]]);
+    solved_votes.push_back(int(t % 9) - 4);
+  }
+  const std::size_t k = 10;
+  std::vector<Vector> oriented;
+  std::vector<int> votes;
+  ASSERT_TRUE(internal::carry_orientation<CGAL::Parallel_tag>(s.points, unoriented, solved, solved_oriented,
+                                                              solved_votes, k, nullptr, oriented, votes));
+  std::vector<char> is_solved(s.points.size(), 0);
+  for (std::size_t i : solved)
+    is_solved[i] = 1;
+  std::size_t carried = 0, flipped = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    if (is_solved[i])
+      continue;
+    std::vector<std::pair<double, std::size_t> > nearest; // squared distance, position in `solved`
+    for (std::size_t t = 0; t < solved.size(); ++t)
+      nearest.emplace_back(CGAL::squared_distance(s.points[i], s.points[solved[t]]), t);
+    std::partial_sort(nearest.begin(), nearest.begin() + 2 * k, nearest.end());
+    std::vector<std::pair<double, std::size_t> > ranked;
+    for (std::size_t r = 0; r < 2 * k; ++r)
+    {
+      const std::size_t t = nearest[r].second;
+      ranked.emplace_back(
+        internal::tangential_distance(s.points[i], unoriented[i], s.points[solved[t]], unoriented[solved[t]]), t);
+    }
+    std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && solved[a.second] < solved[b.second]);
+    });
+    double agreement = 0.;
+    for (std::size_t r = 0; r < internal::kept_neighbors(k); ++r)
+      agreement += (1. - ranked[r].first) * (unoriented[i] * solved_oriented[ranked[r].second]);
+    const Vector expected = agreement < 0. ? -unoriented[i] : unoriented[i];
+    ASSERT_EQ(oriented[i], expected) << "point " << i;
+    ASSERT_EQ(votes[i], solved_votes[ranked[0].second]) << "point " << i;
+    ++carried;
+    flipped += expected != unoriented[i];
+  }
+  EXPECT_GT(carried, 5000u);
+  EXPECT_GT(flipped, carried / 4) << "both signs are carried";
+}
+
 TEST(SolvedSubset, CancelStopsCarrying)
 {
   const shapes::Sample s = shapes::sphere(300000, Point(0, 0, 0), 1., 34);

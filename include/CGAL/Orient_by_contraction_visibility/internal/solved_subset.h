@@ -116,7 +116,9 @@ bool carry_orientation(const std::vector<Point>& points, const std::vector<Vecto
   const auto carry = [&](std::size_t i) {
     if (is_solved[i])
       return true;
-    Knn_search search(tree, points[i], static_cast<unsigned int>(candidates), 0, true, distance);
+    // Unsorted: the ranking below orders them itself, by a total order
+    // (doc/tuning.md, "Merging duplicates and carrying the signs").
+    Knn_search search(tree, points[i], static_cast<unsigned int>(candidates), 0, true, distance, false);
     thread_local std::vector<std::pair<double, std::size_t> > ranked; // reused: no allocation per point
     ranked.clear();
     for (const auto& hit : search)

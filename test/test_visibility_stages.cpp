@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -77,6 +78,36 @@ double bbox_diagonal(const std::vector<Point>& points)
 }
 
 } // namespace
+
+TEST(UniquePoints, LocationsAreNumberedInOrderOfFirstAppearance)
+{
+  // Copies in threes and pairs, a zero of either sign (the same location), and
+  // a reference that numbers each location when it first meets it.
+  std::mt19937 random(12);
+  std::uniform_int_distribution<int> grid(-6, 6);
+  std::vector<std::array<double, 3> > coordinates;
+  for (int t = 0; t < 20000; ++t)
+  {
+    std::array<double, 3> c = {{0.25 * grid(random), 0.5 * grid(random), double(grid(random))}};
+    if (c[0] == 0. && t % 2)
+      c[0] = -0.;
+    coordinates.push_back(c);
+  }
+  std::map<std::array<double, 3>, std::size_t> location_of;
+  std::vector<std::size_t> expected;
+  for (const std::array<double, 3>& c : coordinates)
+    expected.push_back(location_of.emplace(c, location_of.size()).first->second);
+  ASSERT_LT(location_of.size(), coordinates.size() / 2) << "the grid must repeat locations";
+  for (bool parallel : {false, true})
+  {
+    std::vector<std::size_t> representative;
+    const std::size_t locations = parallel
+                                    ? internal::merge_duplicates<CGAL::Parallel_tag>(coordinates, representative)
+                                    : internal::merge_duplicates<CGAL::Sequential_tag>(coordinates, representative);
+    EXPECT_EQ(locations, location_of.size());
+    EXPECT_EQ(representative, expected);
+  }
+}
 
 TEST(Normalization, CentresTheBoxAndScalesItsDiagonalTo1_6)
 {

@@ -339,7 +339,7 @@ bool orient_orientable_points(const Orientable_input& input, const Settings& set
     return true;
   // Exact duplicates are oriented once, by their first copy.
   std::vector<std::size_t> representative;
-  const std::size_t locations = merge_duplicates(input.coordinates, representative);
+  const std::size_t locations = merge_duplicates<ConcurrencyTag>(input.coordinates, representative);
   std::vector<std::array<double, 3> > unique_coordinates(locations),
     unique_sensors(input.sensors.empty() ? 0 : locations);
   std::vector<Vector> unique_normals(locations);

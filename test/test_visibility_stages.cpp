@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the authors of the Orient_by_contraction_visibility package.
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The stages up to the visibility votes, each on its own on analytic shapes:
-// normalization, neighbourhoods, Laplacian, contraction and the normals'
+// the merge of exact duplicates, normalization, neighbourhoods, Laplacian, contraction and the normals'
 // ends, hidden point removal, visibility votes, and the viewpoint groups'
 // votes of undecided pieces (test_open_scan_stages.cpp has the scanners' votes
 // and the pieces seen from both sides, test_smoothing_stages.cpp the stages
@@ -81,8 +81,8 @@ double bbox_diagonal(const std::vector<Point>& points)
 
 TEST(UniquePoints, LocationsAreNumberedInOrderOfFirstAppearance)
 {
-  // Copies in threes and pairs, a zero of either sign (the same location), and
-  // a reference that numbers each location when it first meets it.
+  // 20,000 points on 2,197 locations, a zero of either sign (the same
+  // location), and a reference that numbers each location when it first meets it.
   std::mt19937 random(12);
   std::uniform_int_distribution<int> grid(-6, 6);
   std::vector<std::array<double, 3> > coordinates;

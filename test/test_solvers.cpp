@@ -90,6 +90,45 @@ TEST(ScreenedMatrix, IsEigensProductPlusIdentityBitForBit)
   EXPECT_EQ(internal::gram_plus_identity(laplacian).coeff(laplacian.rows() - 1, laplacian.cols() - 1), 1.);
 }
 
+TEST(SizedLdlt, AnalysesFactorsAndSolvesAsEigensSimplicialLdltBitForBit)
+{
+  // L^T L + I of a sphere with an isolated point, then three screenings of
+  // it factorised one after the other by the same solver, as in a run.
+  Flipped_sphere s = capped_sphere(3000, 17);
+  internal::Neighbor_graph graph = s.neighborhoods.graph;
+  graph.row_begin.push_back(graph.row_begin.back());
+  const internal::Sparse_matrix base = internal::gram_plus_identity(internal::combinatorial_laplacian(graph));
+  internal::Sized_simplicial_ldlt sized;
+  Eigen::SimplicialLDLT<internal::Sparse_matrix> eigen;
+  sized.analyzePattern(base);
+  eigen.analyzePattern(base);
+  ASSERT_EQ(sized.info(), Eigen::Success);
+  const auto indices = [](const auto& permutation) {
+    return std::vector<int>(permutation.indices().data(), permutation.indices().data() + permutation.size());
+  };
+  EXPECT_EQ(indices(sized.permutationP()), indices(eigen.permutationP()));
+  EXPECT_EQ(sized.factor_nonzeros(), eigen.matrixL().nestedExpression().nonZeros());
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1., 1.);
+  const Eigen::MatrixX3d b = Eigen::MatrixX3d::NullaryExpr(base.rows(), 3, [&] { return uniform(random); });
+  for (double screening : {1., 0.01, 196.})
+  {
+    SCOPED_TRACE(screening);
+    internal::Sparse_matrix matrix = base;
+    for (Eigen::Index i = 0; i < matrix.rows(); i += 3)
+      matrix.coeffRef(i, i) += screening;
+    sized.factorize(matrix);
+    eigen.factorize(matrix);
+    ASSERT_EQ(sized.info(), Eigen::Success);
+    const Eigen::VectorXd sized_d = sized.vectorD(), eigen_d = eigen.vectorD();
+    EXPECT_EQ(std::vector<double>(sized_d.data(), sized_d.data() + sized_d.size()),
+              std::vector<double>(eigen_d.data(), eigen_d.data() + eigen_d.size()));
+    const Eigen::MatrixX3d sized_x = sized.solve(b), eigen_x = eigen.solve(b);
+    EXPECT_EQ(std::vector<double>(sized_x.data(), sized_x.data() + sized_x.size()),
+              std::vector<double>(eigen_x.data(), eigen_x.data() + eigen_x.size()));
+  }
+}
+
 TEST(Laplacian, RowsSumToZeroAndSkipIsolatedPoints)
 {
   internal::Neighbor_graph graph;

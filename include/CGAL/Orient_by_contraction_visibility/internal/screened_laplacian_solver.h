@@ -83,12 +83,42 @@ struct Is_full_conjugate_gradient<Eigen::ConjugateGradient<Matrix, Eigen::Lower 
   : std::true_type
 {};
 
-/// Eigen's SimplicialLDLT that also tells, once the pattern is analysed and
-/// before any numeric work, how many non-zeros its factor will have.
+/// Eigen's SimplicialLDLT on the matrices of this package, stored whole with
+/// a symmetric pattern and every diagonal entry (L^T L + D), which also tells,
+/// once the pattern is analysed and before any numeric work, how many
+/// non-zeros its factor will have. Eigen's analysis copies the matrix into a
+/// symmetric one and forms the pattern of A^T + A for its AMD ordering, and
+/// each factorisation permutes the matrix into a fresh copy: new memory each
+/// time, a page fault per 4 KB (doc/tuning.md, "The analysis without copies").
+/// Here the ordering reads the matrix's own pattern, which is that of A^T + A,
+/// so the permutation is Eigen's, and the permuted matrix is kept from one
+/// factorisation to the next, the same arithmetic on the same values.
 class Sized_simplicial_ldlt : public Eigen::SimplicialLDLT<Sparse_matrix>
 {
 public:
   Eigen::Index factor_nonzeros() const { return m_matrix.nonZeros(); }
+
+  /// Eigen's analyzePattern() for a compressed matrix stored whole.
+  void analyzePattern(const Sparse_matrix& a)
+  {
+    eigen_assert(a.isCompressed());
+    Eigen::SparseMatrix<char, Eigen::ColMajor, int> pattern(a.rows(), a.cols());
+    pattern.resizeNonZeros(a.nonZeros());
+    std::copy_n(a.outerIndexPtr(), a.outerSize() + 1, pattern.outerIndexPtr());
+    std::copy_n(a.innerIndexPtr(), a.nonZeros(), pattern.innerIndexPtr());
+    Eigen::internal::minimum_degree_ordering(pattern, m_Pinv);
+    m_P = m_Pinv.inverse();
+    permute(a);
+    analyzePattern_preordered(m_permuted, true);
+  }
+
+  /// Eigen's factorize() after analyzePattern().
+  Sized_simplicial_ldlt& factorize(const Sparse_matrix& a)
+  {
+    permute(a);
+    factorize_preordered<true>(m_permuted);
+    return *this;
+  }
 
   /// Writes the factor's arrays, which the analysis allocates and the first
   /// factorisation would touch first: a page of fresh memory costs a fault
@@ -98,6 +128,15 @@ public:
     std::fill_n(m_matrix.valuePtr(), m_matrix.nonZeros(), 0.);
     std::fill_n(m_matrix.innerIndexPtr(), m_matrix.nonZeros(), 0);
   }
+
+private:
+  /// The upper triangle of P A P^-1, in the arrays of the last one.
+  void permute(const Sparse_matrix& a)
+  {
+    m_permuted.template selfadjointView<Eigen::Upper>() = a.template selfadjointView<Eigen::Lower>().twistedBy(m_P);
+  }
+
+  Sparse_matrix m_permuted;
 };
 
 /// Solves (L^T L + diag(d)) X = diag(d) B for several d and B with the Eigen

@@ -32,8 +32,8 @@ sanitized="$build-sanitize"
 cmake -S . -B "$sanitized" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   -DBUILD_TESTING=ON -DORIENT_SANITIZE=ON
 cmake --build "$sanitized" --parallel "$jobs" \
-  --target test_visibility_stages test_open_scan_stages test_smoothing_stages test_solvers test_incomplete_cholesky \
-  test_bad_input test_properties test_end_to_end test_open_scans
+  --target test_visibility_stages test_open_scan_stages test_smoothing_stages test_large_set_stages test_solvers \
+  test_incomplete_cholesky test_bad_input test_properties test_end_to_end test_open_scans
 # The 50K-point mesh cases (Data/*) are left to step 1: the rest covers the same
 # code. (fuzz_replay's inputs are step 3's first ones.)
 ASAN_OPTIONS=abort_on_error=1:detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

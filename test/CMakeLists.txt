@@ -44,10 +44,11 @@ function(add_orienter_test name)
 endfunction()
 
 # Tests of the orienter: each stage on its own (up to the visibility votes,
-# those of open scans, then after them), the sparse solvers and their preconditioner, end to end,
-# bad input, properties on random inputs.
-foreach(name test_visibility_stages test_open_scan_stages test_smoothing_stages test_solvers test_incomplete_cholesky
-             test_end_to_end test_open_scans test_bad_input test_properties)
+# those of open scans, then after them, and those that bound large sets), the
+# sparse solvers and their preconditioner, end to end, bad input, properties
+# on random inputs.
+foreach(name test_visibility_stages test_open_scan_stages test_smoothing_stages test_large_set_stages test_solvers
+             test_incomplete_cholesky test_end_to_end test_open_scans test_bad_input test_properties)
   add_orienter_test(${name} LABELS orienter)
 endforeach()
 
